@@ -1,0 +1,40 @@
+#pragma once
+// The subcommands of `leidenfrost`. Each lives in its own file and registers itself on
+// its parent here; a subcommand is a thin layer over a library that the tests use directly.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace lf::app {
+
+// Options every working subcommand takes.
+struct CommonOptions {
+  bool json = false;                  // machine-readable summary on stdout
+  bool quiet = false;                 // no progress line
+  std::vector<std::string> sets;      // --set section.key=value
+  std::optional<std::uint64_t> seed;  // --seed (else the scene's run.seed, if any)
+  std::string from;                   // --from OUTPUT.h5: re-run from a file's resolved scene
+};
+
+// --json, --quiet; with scene=true also --set and --from.
+void add_common_options(CLI::App* cmd, CommonOptions& o, bool scene = true);
+// Print a JSON summary on stdout (one object, pretty, newline-terminated).
+void emit_json(const nlohmann::json& j);
+
+// A subcommand whose capability is not built yet: says so and exits 2.
+CLI::App* add_not_built(CLI::App& parent, const std::string& name, const std::string& what);
+
+void register_granular_run(CLI::App& granular);
+void register_granular_sweep(CLI::App& granular);
+void register_granular_analyze(CLI::App& granular);
+void register_continuum_sh(CLI::App& continuum);
+void register_continuum_amplitude(CLI::App& continuum);
+void register_continuum_ps(CLI::App& continuum);
+void register_fit(CLI::App& app);
+void register_compare(CLI::App& app);
+
+}  // namespace lf::app

@@ -1,0 +1,389 @@
+#include "common/h5.hpp"
+
+#include <hdf5.h>
+#include <hdf5_hl.h>
+
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+
+namespace lf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Quiet {  // HDF5 prints its own error stack unless told not to; we throw instead.
+  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+void quiet_once() { static Quiet q; }
+
+void check(herr_t s, const std::string& what) {
+  if (s < 0) throw RunError("HDF5: " + what);
+}
+hid_t checked(hid_t h, const std::string& what) {
+  if (h < 0) throw RunError("HDF5: " + what);
+  return h;
+}
+
+std::string parent_of(const std::string& path) {
+  const auto p = path.rfind('/');
+  if (p == std::string::npos || p == 0) return "/";
+  return path.substr(0, p);
+}
+
+std::string absolute(const std::string& name, const std::string& group) {
+  if (!name.empty() && name[0] == '/') return name;
+  return group == "/" ? "/" + name : group + "/" + name;
+}
+
+hid_t utf8_string_type() {
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t t = utf8_string_type();
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), t, sp, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  const char* p = value.c_str();
+  check(H5Awrite(a, t, &p), "write attribute " + name);
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
+
+template <class T>
+void write_num_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, T value) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), file_type, sp, H5P_DEFAULT, H5P_DEFAULT),
+                    "attribute " + name);
+  check(H5Awrite(a, mem_type, &value), "write attribute " + name);
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+
+}  // namespace
+
+// ---------------- H5Writer ----------------
+
+H5Writer::H5Writer(fs::path final_path) : final_(std::move(final_path)) {
+  quiet_once();
+  partial_ = final_;
+  partial_ += ".partial";
+  if (final_.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(final_.parent_path(), ec);
+    if (ec) throw InputError(fmt::format("cannot create directory '{}': {}", final_.parent_path().string(), ec.message()));
+  }
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_LATEST);
+  // Track creation order, as netCDF-4 files do, so readers list variables in writing order.
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  H5Pset_link_creation_order(fcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  H5Pset_attr_creation_order(fcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  file_ = H5Fcreate(partial_.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
+  H5Pclose(fapl);
+  H5Pclose(fcpl);
+  if (file_ < 0) throw InputError(fmt::format("cannot create output file '{}'", partial_.string()));
+}
+
+H5Writer::~H5Writer() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void H5Writer::group(const std::string& path) {
+  if (path.empty() || path == "/") return;
+  std::string cur;
+  std::size_t pos = 0;
+  while (pos != std::string::npos) {
+    const auto next = path.find('/', pos + 1);
+    cur = path.substr(0, next);
+    if (!cur.empty() && cur != "/" && H5Lexists(file_, cur.c_str(), H5P_DEFAULT) <= 0) {
+      hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+      H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+      hid_t g = checked(H5Gcreate2(file_, cur.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), "group " + cur);
+      H5Gclose(g);
+      H5Pclose(gcpl);
+    }
+    pos = next;
+  }
+}
+
+std::size_t H5Writer::dim_size(const std::string& dim_path) const {
+  hid_t d = H5Dopen2(file_, dim_path.c_str(), H5P_DEFAULT);
+  if (d < 0) throw std::logic_error("H5Writer: dimension '" + dim_path + "' must be made before use");
+  hid_t sp = H5Dget_space(d);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return n;
+}
+
+void H5Writer::attach(std::int64_t dset, const std::vector<std::string>& dims, const std::string& name) {
+  const std::string grp = parent_of(absolute(name, "/"));
+  for (unsigned i = 0; i < dims.size(); ++i) {
+    const std::string dp = absolute(dims[i], grp);
+    hid_t ds = checked(H5Dopen2(file_, dp.c_str(), H5P_DEFAULT), "open scale " + dp);
+    check(H5DSattach_scale(dset, ds, i), "attach scale " + dp + " to " + name);
+    H5Dclose(ds);
+  }
+}
+
+namespace {
+void describe(hid_t obj, const std::string& units, const std::string& description) {
+  if (!units.empty()) write_string_attr(obj, "units", units);
+  if (!description.empty()) {
+    write_string_attr(obj, "description", description);
+    write_string_attr(obj, "long_name", description);
+  }
+}
+}  // namespace
+
+void H5Writer::scale(const std::string& name, const std::vector<double>& values,
+                     const std::string& units, const std::string& description) {
+  const std::string path = absolute(name, "/");
+  group(parent_of(path));
+  hsize_t n = values.size();
+  hid_t sp = H5Screate_simple(1, &n, nullptr);
+  hid_t d = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "create " + path);
+  if (n) check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write " + path);
+  const std::string leaf = path.substr(path.rfind('/') + 1);
+  check(H5DSset_scale(d, leaf.c_str()), "make scale " + path);
+  describe(d, units, description);
+  H5Dclose(d);
+  H5Sclose(sp);
+}
+
+void H5Writer::dimension(const std::string& name, std::size_t size) {
+  const std::string path = absolute(name, "/");
+  group(parent_of(path));
+  hsize_t n = size;
+  hid_t sp = H5Screate_simple(1, &n, nullptr);
+  hid_t d = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F32BE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "create " + path);
+  // netCDF-4's marker for a dimension that has no coordinate variable.
+  check(H5DSset_scale(d, "This is a netCDF dimension but not a netCDF variable."), "make dim " + path);
+  H5Dclose(d);
+  H5Sclose(sp);
+}
+
+namespace {
+template <class T>
+void write_dataset(hid_t file, H5Writer& w, const std::string& name, const std::vector<T>& data,
+                   const std::vector<std::string>& dims, const std::string& units,
+                   const std::string& description, hid_t ftype, hid_t mtype,
+                   const std::function<std::size_t(const std::string&)>& size_of,
+                   const std::function<void(hid_t)>& attach) {
+  const std::string path = absolute(name, "/");
+  w.group(parent_of(path));
+  std::vector<hsize_t> shape;
+  std::size_t total = 1;
+  for (auto& dname : dims) {
+    shape.push_back(size_of(absolute(dname, parent_of(path))));
+    total *= shape.back();
+  }
+  if (total != data.size())
+    throw std::logic_error(fmt::format("H5Writer: {} has {} values but its dimensions hold {}", path,
+                                       data.size(), total));
+  hid_t sp = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(shape.size()), shape.data(), nullptr);
+  hid_t d = checked(H5Dcreate2(file, path.c_str(), ftype, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "create " + path);
+  if (!data.empty()) check(H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
+  attach(d);
+  describe(d, units, description);
+  H5Dclose(d);
+  H5Sclose(sp);
+}
+}  // namespace
+
+void H5Writer::dataset(const std::string& name, const std::vector<double>& data,
+                       const std::vector<std::string>& dims, const std::string& units,
+                       const std::string& description) {
+  write_dataset<double>(file_, *this, name, data, dims, units, description, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                        [this](const std::string& p) { return dim_size(p); },
+                        [&](hid_t d) { attach(d, dims, name); });
+}
+
+void H5Writer::dataset(const std::string& name, const std::vector<std::int64_t>& data,
+                       const std::vector<std::string>& dims, const std::string& units,
+                       const std::string& description) {
+  write_dataset<std::int64_t>(file_, *this, name, data, dims, units, description, H5T_STD_I64LE,
+                              H5T_NATIVE_INT64, [this](const std::string& p) { return dim_size(p); },
+                              [&](hid_t d) { attach(d, dims, name); });
+}
+
+void H5Writer::string_dataset(const std::string& name, const std::string& text, const std::string& description) {
+  const std::string path = absolute(name, "/");
+  group(parent_of(path));
+  hid_t t = utf8_string_type();
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t d = checked(H5Dcreate2(file_, path.c_str(), t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+  const char* p = text.c_str();
+  check(H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), "write " + path);
+  describe(d, "", description);
+  H5Dclose(d);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
+
+namespace {
+hid_t open_object(hid_t file, const std::string& object) {
+  return checked(H5Oopen(file, object.empty() ? "/" : object.c_str(), H5P_DEFAULT), "open " + object);
+}
+}  // namespace
+
+void H5Writer::attr(const std::string& object, const std::string& name, const std::string& value) {
+  hid_t o = open_object(file_, object);
+  write_string_attr(o, name, value);
+  H5Oclose(o);
+}
+void H5Writer::attr(const std::string& object, const std::string& name, double value) {
+  hid_t o = open_object(file_, object);
+  write_num_attr(o, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value);
+  H5Oclose(o);
+}
+void H5Writer::attr(const std::string& object, const std::string& name, std::int64_t value) {
+  hid_t o = open_object(file_, object);
+  write_num_attr(o, name, H5T_STD_I64LE, H5T_NATIVE_INT64, value);
+  H5Oclose(o);
+}
+
+void H5Writer::flush() {
+  if (file_ >= 0) H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void H5Writer::commit() {
+  if (committed_) return;
+  check(H5Fclose(file_), "close " + partial_.string());
+  file_ = -1;
+  std::error_code ec;
+  fs::rename(partial_, final_, ec);
+  if (ec) throw RunError(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
+  committed_ = true;
+}
+
+// ---------------- H5Reader ----------------
+
+H5Reader::H5Reader(const fs::path& path) : path_(path) {
+  quiet_once();
+  if (!fs::exists(path)) throw InputError(fmt::format("no such file '{}'", path.string()));
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ < 0) throw InputError(fmt::format("'{}' is not a readable HDF5 file", path.string()));
+}
+
+H5Reader::~H5Reader() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+bool H5Reader::exists(const std::string& p) const {
+  // Check each component, as H5Lexists requires.
+  std::size_t pos = 0;
+  while (true) {
+    const auto next = p.find('/', pos + 1);
+    const std::string cur = p.substr(0, next);
+    if (!cur.empty() && cur != "/" && H5Lexists(file_, cur.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next;
+  }
+}
+
+namespace {
+hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
+  if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
+  return checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
+}
+}  // namespace
+
+std::vector<std::size_t> H5Reader::shape(const std::string& name) const {
+  hid_t d = open_dataset(file_, *this, name);
+  hid_t sp = H5Dget_space(d);
+  const int nd = H5Sget_simple_extent_ndims(sp);
+  std::vector<hsize_t> dims(std::max(nd, 0));
+  if (nd > 0) H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return {dims.begin(), dims.end()};
+}
+
+std::vector<double> H5Reader::real(const std::string& name) const {
+  std::size_t n = 1;
+  for (auto s : shape(name)) n *= s;
+  hid_t d = open_dataset(file_, *this, name);
+  std::vector<double> v(n);
+  const herr_t s = n ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
+  H5Dclose(d);
+  if (s < 0) throw InputError(fmt::format("'{}': dataset '{}' is not numeric", path_.string(), name));
+  return v;
+}
+
+std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
+  std::size_t n = 1;
+  for (auto s : shape(name)) n *= s;
+  hid_t d = open_dataset(file_, *this, name);
+  std::vector<std::int64_t> v(n);
+  const herr_t s = n ? H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
+  H5Dclose(d);
+  if (s < 0) throw InputError(fmt::format("'{}': dataset '{}' is not integer", path_.string(), name));
+  return v;
+}
+
+std::string H5Reader::string(const std::string& name) const {
+  hid_t d = open_dataset(file_, *this, name);
+  hid_t t = utf8_string_type();
+  char* p = nullptr;
+  const herr_t s = H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);
+  std::string out = (s >= 0 && p) ? std::string(p) : std::string();
+  if (s >= 0 && p) {
+    hid_t sp = H5Dget_space(d);
+    H5Dvlen_reclaim(t, sp, H5P_DEFAULT, &p);
+    H5Sclose(sp);
+  }
+  H5Tclose(t);
+  H5Dclose(d);
+  if (s < 0) throw InputError(fmt::format("'{}': dataset '{}' is not a string", path_.string(), name));
+  return out;
+}
+
+std::string H5Reader::attr_string(const std::string& object, const std::string& name) const {
+  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), "open " + object);
+  if (H5Aexists(o, name.c_str()) <= 0) {
+    H5Oclose(o);
+    throw InputError(fmt::format("'{}': '{}' has no attribute '{}'", path_.string(), object, name));
+  }
+  hid_t a = H5Aopen(o, name.c_str(), H5P_DEFAULT);
+  hid_t t = utf8_string_type();
+  char* p = nullptr;
+  const herr_t s = H5Aread(a, t, &p);
+  std::string out = (s >= 0 && p) ? std::string(p) : std::string();
+  if (s >= 0 && p) H5free_memory(p);
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Oclose(o);
+  return out;
+}
+
+double H5Reader::attr_real(const std::string& object, const std::string& name) const {
+  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), "open " + object);
+  if (H5Aexists(o, name.c_str()) <= 0) {
+    H5Oclose(o);
+    throw InputError(fmt::format("'{}': '{}' has no attribute '{}'", path_.string(), object, name));
+  }
+  hid_t a = H5Aopen(o, name.c_str(), H5P_DEFAULT);
+  double v = 0;
+  const herr_t s = H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Oclose(o);
+  if (s < 0) throw InputError(fmt::format("'{}': attribute '{}' is not numeric", path_.string(), name));
+  return v;
+}
+
+}  // namespace lf

@@ -1,0 +1,379 @@
+#include "continuum/langevin/ensemble.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "common/error.hpp"
+#include "common/rng.hpp"
+#include "continuum/langevin/normal.hpp"
+#include "continuum/langevin/reference.hpp"
+#include "continuum/langevin/schemes/euler_maruyama.hpp"
+#include "continuum/langevin/schemes/heun.hpp"
+#include "continuum/langevin/schemes/strang_split.hpp"
+#include "continuum/langevin/schemes/tamed_euler.hpp"
+
+namespace lf::langevin {
+
+const char* name(Init i) {
+  switch (i) {
+    case Init::Zero: return "zero";
+    case Init::Mode: return "mode";
+    case Init::Stationary: return "stationary";
+  }
+  return "?";
+}
+
+Init init_from_name(const std::string& s) {
+  if (s == "zero") return Init::Zero;
+  if (s == "mode") return Init::Mode;
+  if (s == "stationary") return Init::Stationary;
+  throw InputError("initial condition '" + s + "' is not one of: zero, mode, stationary");
+}
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw InputError(what);
+}
+
+// Everything the hot loop needs, fixed before it starts.
+struct Plan {
+  EnsembleConfig cfg;
+  std::int64_t n_seg = 0, burn_seg = 0, every = 1;  // segments of `every` steps
+  std::int64_t samples_per_real = 0;
+  std::int64_t trace_stride = 1, n_trace = 0;
+  std::uint64_t block_size = 64, n_blocks = 0;
+  int n_fine = 0, fine_factor = 1;
+  double lo = 0, inv_w_fine = 0, r2_div = 0;
+  double mode = 0;
+  RadialReference::Sampler sampler;
+};
+
+// Per-thread accumulators (integer counts: order does not matter) and scratch space.
+struct Worker {
+  std::vector<std::int64_t> fine, phase;
+  std::int64_t below = 0, above = 0;
+  std::vector<double> xy, tr;  // the current realisation's samples and trace
+};
+
+// Per-block sums (reduced in block order, so floating-point results are deterministic).
+struct Block {
+  double sum_abs = 0, sum_abs2 = 0;
+  std::int64_t samples = 0, steps = 0;
+  std::vector<double> tr_abs, tr_abs2;
+  std::int64_t tr_count = 0;
+  std::uint64_t diverged = 0;
+  double first_div = std::numeric_limits<double>::infinity();
+  std::uint64_t first_div_real = 0;
+};
+
+// Advance n steps; false (with `done` = steps taken) when |a| left the radius or is NaN.
+template <class S>
+inline bool integrate(const S& sch, Rng& rng, const ZigguratTables& zt, double& x, double& y,
+                      std::int64_t n, double r2_div, std::int64_t& done) {
+  if constexpr (requires { S::kFused; }) {
+    sch.begin(x, y);
+    for (std::int64_t k = 0; k + 1 < n; ++k) {
+      const double n1 = ziggurat_normal(rng, zt);
+      const double n2 = ziggurat_normal(rng, zt);
+      sch.inner(x, y, n1, n2);
+      if (!(x * x + y * y <= r2_div)) [[unlikely]] {
+        done = k + 1;
+        return false;
+      }
+    }
+    const double n1 = ziggurat_normal(rng, zt);
+    const double n2 = ziggurat_normal(rng, zt);
+    sch.last(x, y, n1, n2);
+    done = n;
+    return x * x + y * y <= r2_div;
+  }
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double n1 = ziggurat_normal(rng, zt);
+    const double n2 = ziggurat_normal(rng, zt);
+    sch.step(x, y, n1, n2);
+    if (!(x * x + y * y <= r2_div)) [[unlikely]] {
+      done = k + 1;
+      return false;
+    }
+  }
+  done = n;
+  return true;
+}
+
+template <class S>
+void run_block(const S& sch, const Plan& p, std::uint64_t b, Worker& w, Block& blk,
+               std::vector<std::vector<double>>& series) {
+  const ZigguratTables& zt = ziggurat_tables();
+  const EnsembleConfig& c = p.cfg;
+  const std::uint64_t i0 = b * p.block_size, i1 = std::min(c.realisations, i0 + p.block_size);
+  blk.tr_abs.assign(p.n_trace, 0.0);
+  blk.tr_abs2.assign(p.n_trace, 0.0);
+  const double two_pi = 2.0 * M_PI;
+  const double phase_scale = p.cfg.phase_bins / two_pi;
+  for (std::uint64_t i = i0; i < i1; ++i) {
+    Rng rng(c.seed, i);
+    double x = 0, y = 0;
+    if (c.init != Init::Zero) {
+      const double r = c.init == Init::Mode ? p.mode : p.sampler(rng.uniform());
+      const double phi = two_pi * rng.uniform();
+      x = r * std::cos(phi);
+      y = r * std::sin(phi);
+    }
+    // Segments of `every` steps; sample after each segment past the burn-in.
+    std::int64_t ns = 0, nt = 0, steps = 0;
+    bool alive = true;
+    w.tr[2 * nt] = std::sqrt(x * x + y * y);
+    w.tr[2 * nt + 1] = x * x + y * y;
+    ++nt;
+    for (std::int64_t seg = 1; seg <= p.n_seg; ++seg) {
+      std::int64_t done = 0;
+      alive = integrate(sch, rng, zt, x, y, p.every, p.r2_div, done);
+      steps += done;
+      if (!alive) break;
+      const double r2 = x * x + y * y;
+      if (seg > p.burn_seg) {
+        w.xy[2 * ns] = x;
+        w.xy[2 * ns + 1] = y;
+        ++ns;
+      }
+      if (seg % p.trace_stride == 0) {
+        w.tr[2 * nt] = std::sqrt(r2);
+        w.tr[2 * nt + 1] = r2;
+        ++nt;
+      }
+    }
+    blk.steps += steps;
+    if (!alive) {
+      ++blk.diverged;
+      const double t = static_cast<double>(steps) * c.dt;
+      if (t < blk.first_div) {
+        blk.first_div = t;
+        blk.first_div_real = i;
+      }
+      continue;  // a diverged realisation contributes nothing
+    }
+    // Survived: bin its samples.
+    const bool keep_series = i < static_cast<std::uint64_t>(c.acf_realisations);
+    std::vector<double>* ser = keep_series ? &series[i] : nullptr;
+    if (ser) ser->reserve(std::min<std::size_t>(ns, c.acf_max_samples));
+    for (std::int64_t k = 0; k < ns; ++k) {
+      const double sx = w.xy[2 * k], sy = w.xy[2 * k + 1];
+      const double r2 = sx * sx + sy * sy, r = std::sqrt(r2);
+      blk.sum_abs += r;
+      blk.sum_abs2 += r2;
+      const double f = (r - p.lo) * p.inv_w_fine;
+      if (f < 0) ++w.below;
+      else if (f >= p.n_fine) ++w.above;
+      else ++w.fine[static_cast<std::size_t>(f)];
+      int pb = static_cast<int>((std::atan2(sy, sx) + M_PI) * phase_scale);
+      w.phase[std::clamp(pb, 0, c.phase_bins - 1)]++;
+      if (ser && ser->size() < c.acf_max_samples) ser->push_back(r);
+    }
+    blk.samples += ns;
+    for (std::int64_t k = 0; k < nt; ++k) {
+      blk.tr_abs[k] += w.tr[2 * k];
+      blk.tr_abs2[k] += w.tr[2 * k + 1];
+    }
+    ++blk.tr_count;
+  }
+}
+
+Plan make_plan(const EnsembleConfig& cfg) {
+  Plan p;
+  p.cfg = resolve(cfg);
+  const EnsembleConfig& c = p.cfg;
+  p.every = std::max<std::int64_t>(1, std::llround(c.t_sample / c.dt));
+  const std::int64_t steps = std::llround(c.t_end / c.dt);
+  p.n_seg = std::max<std::int64_t>(1, steps / p.every);
+  p.burn_seg = static_cast<std::int64_t>(std::ceil(c.t_burn / (c.dt * p.every) - 1e-9));
+  if (p.burn_seg >= p.n_seg)
+    throw InputError("burn-in (" + std::to_string(c.t_burn) + ") leaves no sample before the end time " +
+                     std::to_string(c.t_end) + "; lower --burn-in or raise --time");
+  p.samples_per_real = p.n_seg - p.burn_seg;
+  p.trace_stride = std::max<std::int64_t>(1, (p.n_seg + c.trace_points - 1) / c.trace_points);
+  p.n_trace = p.n_seg / p.trace_stride + 1;
+  p.block_size = std::max<std::uint64_t>(64, (c.realisations + 1023) / 1024);
+  p.n_blocks = (c.realisations + p.block_size - 1) / p.block_size;
+  p.fine_factor = std::max(1, 2048 / c.bins);
+  p.n_fine = c.bins * p.fine_factor;
+  p.lo = c.r_min;
+  p.inv_w_fine = p.n_fine / (c.r_max - c.r_min);
+  p.r2_div = c.divergence_radius * c.divergence_radius;
+  p.mode = c.eq.mode();
+  if (c.init == Init::Stationary) p.sampler = RadialReference(c.eq).sampler();
+  return p;
+}
+
+template <class S>
+EnsembleResult execute(const Plan& p, const EnsembleHooks& hooks) {
+  const EnsembleConfig& c = p.cfg;
+  const S sch(c.eq, c.dt);
+  std::vector<Block> blocks(p.n_blocks);
+  std::vector<std::vector<double>> series(
+      std::min<std::uint64_t>(c.realisations, static_cast<std::uint64_t>(c.acf_realisations)));
+  const int nthreads = std::max(1, std::min<int>(c.threads, static_cast<int>(p.n_blocks)));
+  std::vector<Worker> workers(nthreads);
+  for (auto& w : workers) {
+    w.fine.assign(p.n_fine, 0);
+    w.phase.assign(c.phase_bins, 0);
+    w.xy.assign(2 * p.samples_per_real, 0.0);
+    w.tr.assign(2 * p.n_trace, 0.0);
+  }
+  std::atomic<std::uint64_t> next{0}, finished{0};
+  std::atomic<bool> stopped{false};
+  std::mutex hook_mutex;
+  auto work = [&](int t) {
+    for (;;) {
+      if (hooks.stop) {
+        std::lock_guard<std::mutex> lk(hook_mutex);
+        if (hooks.stop()) stopped = true;
+      }
+      if (stopped) return;
+      const std::uint64_t b = next.fetch_add(1);
+      if (b >= p.n_blocks) return;
+      run_block(sch, p, b, workers[t], blocks[b], series);
+      const std::uint64_t f = ++finished;
+      if (hooks.progress) {
+        std::lock_guard<std::mutex> lk(hook_mutex);
+        hooks.progress(static_cast<double>(f) / p.n_blocks);
+      }
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  if (nthreads == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < nthreads; ++t) pool.emplace_back(work, t);
+    for (auto& th : pool) th.join();
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+
+  EnsembleResult r;
+  r.config = c;
+  r.interrupted = stopped;
+  r.wall_seconds = std::chrono::duration<double>(t1 - t0).count();
+  r.steps = p.n_seg * p.every;
+  r.burn_steps = p.burn_seg * p.every;
+  r.sample_every = p.every;
+  r.fine_factor = p.fine_factor;
+  r.fine_counts.assign(p.n_fine, 0);
+  r.phase_counts.assign(c.phase_bins, 0);
+  for (const auto& w : workers) {
+    for (int k = 0; k < p.n_fine; ++k) r.fine_counts[k] += w.fine[k];
+    for (int k = 0; k < c.phase_bins; ++k) r.phase_counts[k] += w.phase[k];
+    r.below += w.below;
+    r.above += w.above;
+  }
+  r.counts.assign(c.bins, 0);
+  for (int k = 0; k < p.n_fine; ++k) r.counts[k / p.fine_factor] += r.fine_counts[k];
+  r.edges.resize(c.bins + 1);
+  for (int k = 0; k <= c.bins; ++k) r.edges[k] = c.r_min + (c.r_max - c.r_min) * k / c.bins;
+
+  double sa = 0, sa2 = 0;
+  std::int64_t trc = 0;
+  std::vector<double> ta(p.n_trace, 0.0), ta2(p.n_trace, 0.0);
+  double first = std::numeric_limits<double>::infinity();
+  for (std::uint64_t b = 0; b < p.n_blocks; ++b) {  // block order: deterministic
+    const Block& k = blocks[b];
+    sa += k.sum_abs;
+    sa2 += k.sum_abs2;
+    r.samples += k.samples;
+    r.realisation_steps += static_cast<double>(k.steps);
+    r.diverged += k.diverged;
+    if (k.first_div < first) {
+      first = k.first_div;
+      r.first_divergence_realisation = k.first_div_real;
+    }
+    if (!k.tr_abs.empty()) {
+      for (std::int64_t j = 0; j < p.n_trace; ++j) {
+        ta[j] += k.tr_abs[j];
+        ta2[j] += k.tr_abs2[j];
+      }
+      trc += k.tr_count;
+    }
+  }
+  if (r.diverged) r.first_divergence_time = first;
+  if (r.samples > 0) {
+    r.mean_abs = sa / r.samples;
+    r.mean_abs2 = sa2 / r.samples;
+  } else {
+    r.mean_abs = r.mean_abs2 = std::numeric_limits<double>::quiet_NaN();
+  }
+  r.trace_t.resize(p.n_trace);
+  r.trace_mean_abs.resize(p.n_trace);
+  r.trace_mean_abs2.resize(p.n_trace);
+  for (std::int64_t j = 0; j < p.n_trace; ++j) {
+    r.trace_t[j] = static_cast<double>(j * p.trace_stride * p.every) * c.dt;
+    r.trace_mean_abs[j] = trc ? ta[j] / trc : std::numeric_limits<double>::quiet_NaN();
+    r.trace_mean_abs2[j] = trc ? ta2[j] / trc : std::numeric_limits<double>::quiet_NaN();
+  }
+  for (auto& s : series)
+    if (!s.empty()) r.series.push_back(std::move(s));
+  return r;
+}
+
+template <int M>
+EnsembleResult dispatch_scheme(const Plan& p, const EnsembleHooks& h) {
+  switch (p.cfg.scheme) {
+    case Scheme::EulerMaruyama: return execute<EulerMaruyama<Drift<M>>>(p, h);
+    case Scheme::Heun: return execute<Heun<Drift<M>>>(p, h);
+    case Scheme::Tamed: return execute<TamedEuler<Drift<M>>>(p, h);
+    case Scheme::Split: return execute<StrangSplit<Drift<M>>>(p, h);
+  }
+  throw InputError("unknown scheme");
+}
+
+}  // namespace
+
+EnsembleConfig resolve(const EnsembleConfig& in) {
+  EnsembleConfig c = in;
+  c.eq.validate();
+  require(std::isfinite(c.dt) && c.dt > 0, "dt must be > 0, got " + std::to_string(c.dt));
+  require(std::isfinite(c.t_end) && c.t_end >= c.dt,
+          "end time must be >= dt, got time = " + std::to_string(c.t_end));
+  require(c.t_end / c.dt <= 1e13, "time/dt exceeds 1e13 steps");
+  require(c.realisations >= 1 && c.realisations <= 10'000'000'000ull,
+          "realisations must be in [1, 1e10], got " + std::to_string(c.realisations));
+  require(c.bins >= 2 && c.bins <= 100000, "bins must be in [2, 100000]");
+  require(c.phase_bins >= 1 && c.phase_bins <= 100000, "phase bins must be in [1, 100000]");
+  require(c.threads >= 1 && c.threads <= 1024, "threads must be in [1, 1024]");
+  require(c.acf_realisations >= 0, "acf realisations must be >= 0");
+  require(c.trace_points >= 1, "trace points must be >= 1");
+  const double tau = c.eq.relaxation_time();
+  if (c.t_burn < 0) c.t_burn = std::min(10.0 * tau, 0.5 * c.t_end);
+  require(c.t_burn < c.t_end, "burn-in must be shorter than the end time");
+  if (c.t_sample < 0) c.t_sample = std::min(std::max(c.dt, 0.5 * tau), c.t_end - c.t_burn);
+  require(c.t_sample >= c.dt * (1 - 1e-9) || c.t_sample <= 0,
+          "sample interval must be >= dt, got " + std::to_string(c.t_sample));
+  c.t_sample = std::max(c.t_sample, c.dt);
+  if (c.r_min < 0 || c.r_max < 0) {
+    const RadialReference ref(c.eq);
+    const double q0 = ref.quantile(1e-7), q1 = ref.quantile(1.0 - 1e-7);
+    const double span = q1 - q0;
+    if (c.r_min < 0) c.r_min = (q0 - 0.1 * span < 0.25 * span) ? 0.0 : q0 - 0.1 * span;
+    if (c.r_max < 0) c.r_max = q1 + 0.1 * span;
+  }
+  require(c.r_max > c.r_min, "histogram range must have r_max > r_min");
+  if (c.divergence_radius < 0) c.divergence_radius = 1e3 * std::max(1.0, c.r_max);
+  require(c.divergence_radius > c.r_max, "divergence radius must exceed the histogram range");
+  return c;
+}
+
+EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleHooks& hooks) {
+  const Plan p = make_plan(cfg);
+  switch (p.cfg.eq.model) {
+    case Model::Linear: return dispatch_scheme<0>(p, hooks);
+    case Model::Cubic: return dispatch_scheme<1>(p, hooks);
+    case Model::Quintic: return dispatch_scheme<2>(p, hooks);
+  }
+  throw InputError("unknown model");
+}
+
+}  // namespace lf::langevin

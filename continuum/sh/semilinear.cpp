@@ -1,0 +1,38 @@
+#include "continuum/sh/semilinear.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace lf::sh {
+
+Semilinear::Semilinear(const Model& model, const Grid& grid, Dealias dealias, Planner planner)
+    : model_(model), grid_(grid), dealias_(dealias), spectral_(grid.N, planner) {
+  const std::size_t m = grid.modes();
+  lambda_.resize(m);
+  mask_.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    lambda_[i] = model.linear(grid.k(i));
+    mask_[i] = grid.kept(i, dealias) ? 1.0 : 0.0;
+    max_abs_lambda_ = std::max(max_abs_lambda_, std::abs(lambda_[i]));
+  }
+}
+
+void Semilinear::nonlinear(const cplx* in, cplx* out) {
+  const std::size_t m = modes(), n = grid_.N;
+  cplx* s = spectral_.spec();
+  std::memcpy(static_cast<void*>(s), in, sizeof(cplx) * m);
+  spectral_.backward();
+  model_.nonlinear(spectral_.real(), spectral_.real(), n);
+  spectral_.forward();
+  const double* mk = mask_.data();
+  for (std::size_t i = 0; i < m; ++i) out[i] = mk[i] * s[i];
+}
+
+void Semilinear::rhs(const cplx* in, cplx* out) {
+  nonlinear(in, out);
+  const double* l = lambda_.data();
+  const std::size_t m = modes();
+  for (std::size_t i = 0; i < m; ++i) out[i] += l[i] * in[i];
+}
+
+}  // namespace lf::sh

@@ -1,0 +1,43 @@
+#pragma once
+// A model put on a grid: the diagonal linear operator lambda_m = lambda(k_m), the
+// dealiasing mask, and the pseudo-spectral nonlinear term
+//   N^_m = mask_m * FFT[ N( IFFT[w^] ) ]_m.
+// Built once per run (tables, FFTW plans, buffers); the evaluations allocate nothing.
+// This is what every scheme works on, whatever the model.
+#include <memory>
+#include <vector>
+
+#include "continuum/sh/grid.hpp"
+#include "continuum/sh/model.hpp"
+#include "continuum/sh/spectral.hpp"
+
+namespace lf::sh {
+
+class Semilinear {
+ public:
+  Semilinear(const Model& model, const Grid& grid, Dealias dealias, Planner planner);
+
+  const Model& model() const { return model_; }
+  const Grid& grid() const { return grid_; }
+  Dealias dealias() const { return dealias_; }
+  std::size_t modes() const { return lambda_.size(); }
+  const std::vector<double>& lambda() const { return lambda_; }
+  const std::vector<double>& mask() const { return mask_; }
+  double max_abs_lambda() const { return max_abs_lambda_; }
+  Spectral& spectral() { return spectral_; }
+
+  // out = masked FFT of N(IFFT(in)). in and out may alias.
+  void nonlinear(const cplx* in, cplx* out);
+  // out = lambda * in + nonlinear(in). in and out must not alias.
+  void rhs(const cplx* in, cplx* out);
+
+ private:
+  const Model& model_;
+  Grid grid_;
+  Dealias dealias_;
+  Spectral spectral_;
+  std::vector<double> lambda_, mask_;
+  double max_abs_lambda_ = 0.0;
+};
+
+}  // namespace lf::sh

@@ -1,0 +1,84 @@
+#include "fitting/amplitude_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+
+namespace lf::fitting {
+
+AmplitudeData amplitude_data(const DataTable& table_in, const DataSelection& sel) {
+  DataTable filtered;
+  const DataTable* table = &table_in;
+  if (!sel.boundary.empty()) {
+    if (!table_in.has_text("boundary"))
+      throw InputError(table_in.origin() + ": --boundary " + sel.boundary +
+                       " given but the data has no text column 'boundary'");
+    filtered = table_in.where("boundary", sel.boundary);
+    if (filtered.rows() == 0)
+      throw InputError(table_in.origin() + ": no row has boundary = '" + sel.boundary + "'");
+    table = &filtered;
+  }
+  AmplitudeData d;
+  d.origin = table->origin();
+  std::string xcol;
+  if (sel.want_omega) {
+    if (!table->has("omega"))
+      throw InputError(d.origin + ": omega_c is given or fitted, so the data needs a column "
+                       "'omega' (it has none)");
+    xcol = "omega";
+    d.abscissa = Abscissa::Omega;
+  } else if (table->has("eps")) {
+    xcol = "eps";
+  } else if (table->has("omega")) {
+    throw InputError(d.origin + ": the data is in omega (no column 'eps'): give --omega-c W "
+                     "or --free-omega-c");
+  } else {
+    throw InputError(d.origin + ": missing column 'eps' (or 'omega')");
+  }
+  for (const char* c : {"eps", "omega", "A", "A_c_mean", "A_err", "A_c_err"})
+    if (table->has_text(c))
+      throw InputError(d.origin + ": column '" + c + "' is not numeric (a cell is not a number)");
+  const std::string acol = table->first_of({"A", "A_c_mean"});
+  if (acol.empty()) throw InputError(d.origin + ": missing column 'A' (or 'A_c_mean')");
+  const std::string ecol = table->first_of({"A_err", "A_c_err"});
+  d.x = table->col(xcol);
+  d.A = table->col(acol);
+  if (!ecol.empty()) d.A_err = table->col(ecol);
+  validate(d);
+  return d;
+}
+
+AmplitudeData load_amplitude_data(const std::filesystem::path& path, const DataSelection& sel) {
+  return amplitude_data(DataTable::load(path), sel);
+}
+
+void validate(const AmplitudeData& d) {
+  const char* xname = d.abscissa == Abscissa::Omega ? "omega" : "eps";
+  if (d.x.empty()) throw InputError(d.origin + ": no data rows");
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const std::string row = fmt::format("{}: data row {}", d.origin, i + 1);
+    if (!std::isfinite(d.x[i])) throw InputError(fmt::format("{}: {} = {} is not finite", row, xname, d.x[i]));
+    if (!std::isfinite(d.A[i]) || d.A[i] <= 0)
+      throw InputError(fmt::format("{}: amplitude A = {} must be finite and > 0", row, d.A[i]));
+    if (d.weighted() && (!std::isfinite(d.A_err[i]) || d.A_err[i] <= 0))
+      throw InputError(fmt::format("{}: A_err = {} must be finite and > 0", row, d.A_err[i]));
+    if (d.abscissa == Abscissa::Omega && d.x[i] <= 0)
+      throw InputError(fmt::format("{}: omega = {} must be > 0", row, d.x[i]));
+  }
+  std::vector<std::size_t> idx(d.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return d.x[a] < d.x[b]; });
+  for (std::size_t k = 1; k < idx.size(); ++k)
+    if (d.x[idx[k]] == d.x[idx[k - 1]])
+      throw InputError(fmt::format(
+          "{}: duplicate {} = {} (rows {} and {}); average repeated points (seeds, boundary "
+          "conditions) first, or select one boundary with --boundary",
+          d.origin, xname, d.x[idx[k]], std::min(idx[k], idx[k - 1]) + 1,
+          std::max(idx[k], idx[k - 1]) + 1));
+}
+
+}  // namespace lf::fitting

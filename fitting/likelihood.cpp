@@ -1,0 +1,175 @@
+#include "fitting/likelihood.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
+#include "common/error.hpp"
+
+namespace lf::fitting {
+
+using stationary::Distribution;
+using stationary::Model;
+
+namespace {
+
+struct Moments {
+  double e1, e2;          // E[T1], E[T2]
+  double v11, v12, v22;   // Cov[T]
+};
+
+struct Integrand {
+  const Distribution* dist;
+  int p;  // integrate r^p P_s(r)
+};
+
+double moment_integrand(double r, void* v) {
+  const auto* in = static_cast<const Integrand*>(v);
+  return std::pow(r, in->p) * in->dist->pdf(r);
+}
+
+// E[r^p] under `dist`, adaptive quadrature with breakpoints at the mode and a few widths
+// beyond it, where the density has its structure.
+double moment(const Distribution& dist, int p, gsl_integration_workspace* ws) {
+  const double hi = dist.support_max();
+  std::vector<double> pts = {0.0};
+  for (double c : {0.5 * dist.mode(), dist.mode(), dist.mode() + 2 * dist.stddev(),
+                   dist.mode() + 6 * dist.stddev(), hi})
+    if (c > pts.back() && c <= hi) pts.push_back(c);
+  if (pts.back() < hi) pts.push_back(hi);
+  Integrand in{&dist, p};
+  gsl_function f{moment_integrand, &in};
+  double val = 0, err = 0;
+  gsl_integration_qagp(&f, pts.data(), pts.size(), 0.0, 1e-11, 1000, ws, &val, &err);
+  return val;
+}
+
+Moments moments(const Distribution& dist, int m, gsl_integration_workspace* ws) {
+  const int q = 2 * m + 2;
+  const double e1 = moment(dist, 2, ws), e2 = moment(dist, q, ws);
+  const double e11 = moment(dist, 4, ws), e12 = moment(dist, 2 + q, ws),
+               e22 = moment(dist, 2 * q, ws);
+  return {e1, e2, e11 - e1 * e1, e12 - e1 * e2, e22 - e2 * e2};
+}
+
+bool in_domain(double eps, double D) { return eps >= -1 && eps <= 1 && D >= 1e-8 && D <= 1; }
+
+}  // namespace
+
+double log_likelihood(const std::vector<double>& r, Model m, double eps, double D) {
+  const Distribution dist(m, eps, D);
+  double s = 0;
+  for (double x : r) s += stationary::log_density_unnormalised(m, eps, D, x);
+  return s - static_cast<double>(r.size()) * dist.log_Z();
+}
+
+SampleFit fit_samples(const std::vector<double>& r, Model model, const std::string& origin) {
+  const std::size_t n = r.size();
+  if (n < 3)
+    throw InputError(fmt::format("{}: {} samples for the 2 parameters (eps, D) of the maximum-"
+                                 "likelihood fit: need at least 3",
+                                 origin, n));
+  const int m = stationary::order(model);
+  const int q = 2 * m + 2;
+  double S1 = 0, S2 = 0, slog = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(r[i]) || r[i] <= 0)
+      throw InputError(fmt::format("{}: sample {} is |a| = {}: must be finite and > 0", origin,
+                                   i + 1, r[i]));
+    S1 += r[i] * r[i];
+    S2 += std::pow(r[i], q);
+    slog += std::log(r[i]);
+  }
+  const double T1 = S1 / n, T2 = S2 / n;
+  const double dn = static_cast<double>(n);
+
+  gsl_error_handler_t* old = gsl_set_error_handler_off();
+  gsl_integration_workspace* ws = gsl_integration_workspace_alloc(1000);
+  auto cleanup = [&] {
+    gsl_integration_workspace_free(ws);
+    gsl_set_error_handler(old);
+  };
+  auto loglik = [&](double eps, double D) {
+    const Distribution dist(model, eps, D);
+    const double th1 = eps / D, th2 = -1.0 / ((m + 1) * D);
+    return slog + th1 * S1 + th2 * S2 - dn * dist.log_Z();
+  };
+
+  // Start at eps = 0, where E[r^(2m+2)] = D exactly.
+  double eps = 0, D = std::clamp(T2, 1e-8, 1.0);
+  double ll = loglik(eps, D);
+  Moments mo{};
+  int it = 0;
+  bool converged = false;
+  try {
+    for (; it < 200; ++it) {
+      const Distribution dist(model, eps, D);
+      mo = moments(dist, m, ws);
+      const double g1 = T1 - mo.e1, g2 = T2 - mo.e2;  // gradient / n
+      const double det = mo.v11 * mo.v22 - mo.v12 * mo.v12;
+      const double d1 = (mo.v22 * g1 - mo.v12 * g2) / det;
+      const double d2 = (mo.v11 * g2 - mo.v12 * g1) / det;
+      const double decrement = dn * (g1 * d1 + g2 * d2);  // Newton decrement^2
+      if (!(decrement >= 0) || !std::isfinite(decrement)) break;
+      if (decrement < 1e-10) {
+        converged = true;
+        break;
+      }
+      double th1 = eps / D, th2 = -1.0 / ((m + 1) * D);
+      double step = 1.0;
+      bool moved = false;
+      for (int ls = 0; ls < 60; ++ls, step *= 0.5) {
+        const double n1 = th1 + step * d1, n2 = th2 + step * d2;
+        if (!(n2 < 0)) continue;
+        const double Dn = -1.0 / ((m + 1) * n2), en = n1 * Dn;
+        if (!in_domain(en, Dn)) continue;
+        const double lln = loglik(en, Dn);
+        if (lln >= ll - 1e-12 * std::abs(ll)) {
+          eps = en, D = Dn, ll = lln, moved = true;
+          break;
+        }
+      }
+      if (!moved) {
+        // No ascent within the domain: converged if the decrement is already tiny
+        // relative to the quadrature accuracy, else the maximum is outside the domain.
+        converged = decrement < 1e-6;
+        break;
+      }
+    }
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  cleanup();
+  if (!converged)
+    throw InputError(fmt::format(
+        "{}: the {} maximum-likelihood fit did not converge after {} Newton steps (last eps = "
+        "{:.6g}, D = {:.6g}); the maximum may lie outside eps in [-1, 1], D in [1e-8, 1]",
+        origin, stationary::name(model), it, eps, D));
+
+  SampleFit f;
+  f.model = model;
+  f.eps = eps;
+  f.D = D;
+  f.n = n;
+  f.iterations = it;
+  f.log_likelihood = ll;
+  // Cov(theta) = (n Cov[T])^-1, then through J = d(eps, D)/d(theta1, theta2).
+  const double det = mo.v11 * mo.v22 - mo.v12 * mo.v12;
+  const double c11 = mo.v22 / det / dn, c12 = -mo.v12 / det / dn, c22 = mo.v11 / det / dn;
+  const double J11 = D, J12 = eps * D * (m + 1), J21 = 0, J22 = D * D * (m + 1);
+  const double ve = J11 * J11 * c11 + 2 * J11 * J12 * c12 + J12 * J12 * c22;
+  const double vD = J21 * J21 * c11 + 2 * J21 * J22 * c12 + J22 * J22 * c22;
+  const double ceD = J11 * J21 * c11 + (J11 * J22 + J12 * J21) * c12 + J12 * J22 * c22;
+  f.eps_err = std::sqrt(ve);
+  f.D_err = std::sqrt(vD);
+  f.corr_eps_D = ceD / (f.eps_err * f.D_err);
+  f.aic = -2 * ll + 2 * 2;
+  f.bic = -2 * ll + 2 * std::log(dn);
+  return f;
+}
+
+}  // namespace lf::fitting

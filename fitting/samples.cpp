@@ -1,0 +1,50 @@
+#include "fitting/samples.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "fitting/data_table.hpp"
+
+namespace lf::fitting {
+
+SampleSpec parse_sample_spec(const std::string& spec) {
+  // Split at the last ':' whose left part is an existing file (paths may contain ':').
+  for (auto pos = spec.rfind(':'); pos != std::string::npos && pos > 0;
+       pos = spec.rfind(':', pos - 1)) {
+    const std::string f = spec.substr(0, pos);
+    if (std::filesystem::is_regular_file(f)) return {f, spec.substr(pos + 1)};
+    if (pos == 0) break;
+  }
+  if (std::filesystem::is_regular_file(spec)) return {spec, ""};
+  throw InputError("samples '" + spec + "': no such file (expected FILE.h5:DATASET or "
+                   "FILE.csv[:COLUMN])");
+}
+
+std::vector<double> load_samples(const SampleSpec& s) {
+  std::ifstream f(s.file, std::ios::binary);
+  char sig[8] = {};
+  f.read(sig, 8);
+  const bool h5 = f.gcount() == 8 && std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
+  if (h5) {
+    if (s.dataset.empty())
+      throw InputError("samples '" + s.file + "': an HDF5 file needs a dataset: FILE.h5:DATASET");
+    H5Reader r(s.file);
+    if (!r.exists(s.dataset))
+      throw InputError("samples '" + s.file + "': no dataset '" + s.dataset + "'");
+    return r.real(s.dataset);
+  }
+  const DataTable t = DataTable::load(s.file);
+  if (!s.dataset.empty()) return t.col(s.dataset);
+  const std::string c = t.first_of({"A_c", "a_abs", "r", "A"});
+  if (!c.empty()) return t.col(c);
+  std::vector<std::string> numeric;
+  for (const auto& n : t.names())
+    if (t.has(n)) numeric.push_back(n);
+  if (numeric.size() == 1) return t.col(numeric[0]);
+  throw InputError("samples '" + s.file + "': name the column (FILE.csv:COLUMN); none of A_c, "
+                   "a_abs, r, A is present");
+}
+
+}  // namespace lf::fitting

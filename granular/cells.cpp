@@ -1,0 +1,59 @@
+#include "granular/cells.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace lf::granular {
+
+void CellGrid::setup(std::size_t n_spheres) {
+  head.assign(static_cast<std::size_t>(n[0]) * n[1] * n[2], -1);
+  next.assign(n_spheres, -1);
+  prev.assign(n_spheres, -1);
+  for (auto& v : c) v.assign(n_spheres, 0);
+}
+
+int CellGrid::coord(int d, double pos) const {
+  int i = static_cast<int>(std::floor((pos - lo[d]) / size[d]));
+  if (i < 0) i = periodic[d] ? n[d] - 1 : 0;
+  if (i >= n[d]) i = periodic[d] ? 0 : n[d] - 1;
+  return i;
+}
+
+void CellGrid::insert(std::int32_t k, int ix, int iy, int iz) {
+  c[0][k] = ix;
+  c[1][k] = iy;
+  c[2][k] = iz;
+  const int id = cell_id(ix, iy, iz);
+  const std::int32_t h = head[id];
+  next[k] = h;
+  prev[k] = -1;
+  if (h >= 0) prev[h] = k;
+  head[id] = k;
+}
+
+void CellGrid::remove(std::int32_t k) {
+  const std::int32_t p = prev[k], nx = next[k];
+  if (p >= 0)
+    next[p] = nx;
+  else
+    head[cell_of(k)] = nx;
+  if (nx >= 0) prev[nx] = p;
+  next[k] = prev[k] = -1;
+}
+
+double CellGrid::face_lo(int d, int i) const {
+  if (i == 0 && !periodic[d]) return -std::numeric_limits<double>::infinity();
+  return lo[d] + i * size[d];
+}
+
+double CellGrid::face_hi(int d, int i) const {
+  if (i == n[d] - 1) return periodic[d] ? lo[d] + length[d] : std::numeric_limits<double>::infinity();
+  return lo[d] + (i + 1) * size[d];
+}
+
+std::size_t CellGrid::memory_bytes() const {
+  return head.size() * sizeof(std::int32_t) +
+         (next.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
+}
+
+}  // namespace lf::granular

@@ -1,0 +1,39 @@
+#pragma once
+// Cell grid with cell-crossing events. Cells have edges >= 1 d, so every possible partner
+// of a sphere is in its own or one of the 26 neighbouring cells. Along z the bottom row
+// extends down to -infinity and, for the open-top box, the top row of each column extends
+// up to +infinity: the overflow region for high flyers (they keep their column, so the
+// neighbour search stays local). Membership is logical: a sphere's cell changes only at
+// its cell-crossing events, never by re-binning a rounded position.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace lf::granular {
+
+struct CellGrid {
+  std::array<int, 3> n{1, 1, 1};          // cells per dimension
+  std::array<double, 3> lo{0, 0, 0};      // lower edge of cell 0
+  std::array<double, 3> size{1, 1, 1};    // cell edge
+  std::array<double, 3> length{1, 1, 1};  // box length (periodic dims)
+  std::array<bool, 3> periodic{false, false, false};
+
+  std::vector<std::int32_t> head;   // per cell: first sphere, -1 if empty
+  std::vector<std::int32_t> next;   // per sphere: next in its cell, -1
+  std::vector<std::int32_t> prev;   // per sphere: previous in its cell, -1
+  std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
+
+  void setup(std::size_t n_spheres);
+  int cell_id(int ix, int iy, int iz) const { return (iz * n[1] + iy) * n[0] + ix; }
+  int cell_of(std::size_t k) const { return cell_id(c[0][k], c[1][k], c[2][k]); }
+  // Bin a position (used only to place spheres initially or on restore).
+  int coord(int d, double pos) const;
+  void insert(std::int32_t k, int ix, int iy, int iz);
+  void remove(std::int32_t k);
+  // Lower and upper face of sphere k's cell along d (+-inf for the open ends).
+  double face_lo(int d, int i) const;
+  double face_hi(int d, int i) const;
+  std::size_t memory_bytes() const;
+};
+
+}  // namespace lf::granular

@@ -1,0 +1,50 @@
+#pragma once
+// Event kinds of the hard-sphere engine and their counts.
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace lf::granular {
+
+// What a scheduled event is. Collisions change velocities; the others are bookkeeping.
+enum class EventKind : std::uint8_t {
+  Pair = 0,      // two spheres touch (restitution + TC model)
+  WallX = 1,     // a sphere hits an x wall (elastic for ebc, r_w for dbc)
+  WallY = 2,     // a sphere hits a y wall (elastic)
+  Floor = 3,     // a sphere hits the (moving) floor
+  Cell = 4,      // a sphere crosses a cell face (and, where periodic, wraps)
+  Recheck = 5,   // the floor search stopped at a horizon: predict again from there
+  None = 6,      // nothing scheduled (a sphere that will never meet anything)
+};
+inline constexpr int kEventKinds = 7;
+
+inline constexpr std::string_view event_kind_name(EventKind k) {
+  constexpr std::array<std::string_view, kEventKinds> names{"pair", "wall_x", "wall_y", "floor",
+                                                            "cell", "recheck", "none"};
+  return names[static_cast<int>(k)];
+}
+
+inline constexpr bool is_collision(EventKind k) {
+  return k == EventKind::Pair || k == EventKind::WallX || k == EventKind::WallY ||
+         k == EventKind::Floor;
+}
+
+// Events processed, by kind, plus the stale ones discarded (partner changed meanwhile).
+struct EventCounts {
+  std::array<std::uint64_t, kEventKinds> by_kind{};
+  std::uint64_t invalid = 0;
+  std::uint64_t of(EventKind k) const { return by_kind[static_cast<int>(k)]; }
+  // pair + wall + floor collisions (the "collisions" of the speed targets)
+  std::uint64_t collisions() const {
+    return of(EventKind::Pair) + of(EventKind::WallX) + of(EventKind::WallY) +
+           of(EventKind::Floor);
+  }
+  // every valid event (collisions + cell crossings + rechecks)
+  std::uint64_t total() const {
+    std::uint64_t s = 0;
+    for (auto c : by_kind) s += c;
+    return s;
+  }
+};
+
+}  // namespace lf::granular

@@ -1,0 +1,54 @@
+#pragma once
+// One whole run as `leidenfrost granular run` does it, reusable by sweeps: build (or
+// resume) the Simulation, attach the standard observers (standard_observers.hpp) and the
+// caller's, run with a checkpoint every run.checkpoint_every time units and on
+// SIGINT/SIGTERM, write OUT_DIR/RUN.h5 and return the JSON summary.
+//
+// RUN.h5 is rewritten atomically (*.partial + rename) at each checkpoint and at the end:
+//   /scene (resolved TOML), root attributes (provenance, "complete" = 0 or 1, "t"),
+//   /events (counts by kind), /energy (series: t, kinetic, potential, floor_work,
+//   dissipated), /final (state synchronised to the end: x y z vx vy vz, floor),
+//   /checkpoint (the whole engine state), /<observer name> (each observer's write()),
+//   /checkpoint/observers/<name> (each observer's save()).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/scene.hpp"
+#include "granular/observer.hpp"
+
+namespace lf::granular {
+
+struct RunOptions {
+  std::filesystem::path out_dir = ".";
+  std::string file_name = "RUN.h5";
+  std::optional<double> duration;  // end time of the run (overrides run.duration)
+  bool quiet = true;               // no progress line
+  bool check = false;              // force the checking mode on (else run.check)
+  bool standard_observers = true;  // attach make_standard_observers(scene)
+};
+
+struct RunResult {
+  nlohmann::json summary;  // the --json summary (see docs/granular-engine.md)
+  std::filesystem::path run_file;
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM; RUN.h5 holds a checkpoint
+};
+
+// A fresh run. `extra` observers are attached after the standard ones (not owned).
+RunResult run_scene(const Scene& scene, const RunOptions& opt,
+                    const std::vector<Observer*>& extra = {});
+// Continue the run stored in `run_file` (a checkpoint written by run_scene) until
+// opt.duration (or the stored run.duration), writing to opt.out_dir/opt.file_name
+// (by default the same file). `sets` may change only run.* keys.
+RunResult resume_run(const std::filesystem::path& run_file, const RunOptions& opt,
+                     const std::vector<std::string>& sets = {},
+                     const std::vector<Observer*>& extra = {});
+
+// The summary of a Simulation in its current state (fields as in the --json output).
+nlohmann::json run_summary(const class Simulation& sim, double wall_seconds, double t_start);
+
+}  // namespace lf::granular

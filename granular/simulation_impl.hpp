@@ -1,0 +1,92 @@
+#pragma once
+// Internals of Simulation shared by its source files (not a public header).
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "common/rng.hpp"
+#include "common/scene.hpp"
+#include "granular/box.hpp"
+#include "granular/cells.hpp"
+#include "granular/drive.hpp"
+#include "granular/event_queue.hpp"
+#include "granular/events.hpp"
+#include "granular/observer.hpp"
+#include "granular/simulation.hpp"
+#include "granular/state.hpp"
+
+namespace lf::granular {
+
+struct Simulation::Impl {
+  explicit Impl(const Scene& sc) : scene(sc) {}
+
+  // ---- configuration (from the scene) ----
+  Scene scene;
+  Box box;
+  DriveParams drive_params;
+  std::unique_ptr<Drive> drive;
+  double g = 1, r_pair = 0.9, r_floor = 0.9, r_wall = 0.9, t_c = 1e-5;
+  std::uint64_t seed = 0;
+  std::int64_t collapse_limit = 100000;
+  Rng rng;
+
+  // ---- dynamic state ----
+  State s;
+  CellGrid grid;
+  EventQueue queue;
+  std::vector<EventKind> ev_kind;           // scheduled event of each sphere
+  std::vector<std::int32_t> ev_partner;     // pair: partner; cell: 2 * dim + (up ? 1 : 0)
+  std::vector<std::uint32_t> ev_count;      // pair: partner's counter when predicted
+  std::vector<double> loc_time;             // cached floor/wall/recheck event: valid until
+  std::vector<EventKind> loc_kind;          //   the sphere's trajectory changes
+  double t = 0;
+  EventCounts counts;
+  double e_initial = 0, floor_work = 0, dissipated = 0;
+  double last_event_t = -std::numeric_limits<double>::infinity();
+  std::int64_t same_time_run = 0;
+
+  // ---- observers and auxiliary times ----
+  struct Sampler {
+    Observer* obs;
+    double dt;
+    std::int64_t k;  // next sample at k * dt
+  };
+  std::vector<Observer*> observers;
+  std::vector<Sampler> samplers;
+  std::vector<Observer*> event_observers;
+  bool started = false;
+  bool resumed = false;
+  double t_start = 0;
+  double t_end_info = 0;
+  double next_sample = std::numeric_limits<double>::infinity();
+  bool checking = false;
+  double check_interval = 1.0;
+  std::int64_t check_k = 1;
+  double next_check = std::numeric_limits<double>::infinity();
+  std::vector<double> sx, sy, sz, svx, svy, svz;  // synchronised copy for samples
+
+  // ---- engine (simulation.cpp) ----
+  void configure();                  // box, drive, grid geometry from the scene
+  void initial_state();              // init.cpp
+  void schedule_all();               // predictions for every sphere, calendar built
+  void predict_local(std::int32_t i);
+  double predict(std::int32_t i, double tn, EventKind& kind, std::int32_t& partner,
+                 std::uint32_t& count) const;
+  void reschedule(std::int32_t i, double tn);
+  void process(std::int32_t i, double te);
+  void collide_pair(std::int32_t i, std::int32_t j, double te);
+  void collide_floor(std::int32_t i, double te);
+  void collide_wall(std::int32_t i, int dim, double te);
+  void cross_cell(std::int32_t i, double te);
+  double restitution(std::int32_t i, std::int32_t j, double te, double r) const;
+  Sample synchronise(double at);
+  void start();
+  void deliver_samples();
+  void refresh_next_sample();
+  // checking (checking.cpp)
+  void check_sphere(std::int32_t i, double at) const;
+  void check_all(double at) const;
+};
+
+}  // namespace lf::granular

@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "common/provenance.hpp"
+#include "common/scene.hpp"
+
+namespace fs = std::filesystem;
+
+TEST(H5, PartialUntilCommitThenRenamed) {
+  const fs::path dir = fs::temp_directory_path() / "lf_test_h5";
+  fs::remove_all(dir);
+  const fs::path f = dir / "sub" / "a.h5";
+  {
+    lf::H5Writer w(f);
+    w.scale("r", {0.0, 0.5, 1.0}, "1", "radius");
+    w.dataset("p", std::vector<double>{1.0, 2.0, 3.0}, {"r"}, "1", "density");
+    EXPECT_TRUE(fs::exists(w.partial_path()));
+    EXPECT_FALSE(fs::exists(f));
+    w.commit();
+  }
+  EXPECT_TRUE(fs::exists(f));
+  EXPECT_FALSE(fs::exists(dir / "sub" / "a.h5.partial"));
+  lf::H5Reader r(f);
+  EXPECT_EQ(r.real("p"), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(r.attr_string("/p", "units"), "1");
+}
+
+TEST(H5, AbandonedWriterLeavesOnlyPartial) {
+  const fs::path f = fs::temp_directory_path() / "lf_test_h5_abandon.h5";
+  fs::remove(f);
+  try {
+    lf::H5Writer w(f);
+    w.dimension("sample", 2);
+    w.dataset("x", std::vector<double>{1.0, 2.0}, {"sample"}, "1", "x");
+    throw std::runtime_error("interrupted");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_FALSE(fs::exists(f));
+  EXPECT_TRUE(fs::exists(fs::path(f.string() + ".partial")));
+}
+
+TEST(H5, TwoDimensionalAndProvenance) {
+  const fs::path f = fs::temp_directory_path() / "lf_test_h5_2d.h5";
+  lf::SceneSchema s("t");
+  s.real("a.b", 1.5, 0, 10, "", "b");
+  const lf::Scene sc = lf::Scene::defaults(s, {"a.b=2.5"});
+  {
+    lf::H5Writer w(f);
+    w.scale("t", {0, 1}, "sqrt(d/g)", "time");
+    w.scale("x", {0, 1, 2}, "d", "position");
+    w.dataset("w", std::vector<double>{0, 1, 2, 3, 4, 5}, {"t", "x"}, "sqrt(gd)", "field");
+    w.dataset("n", std::vector<std::int64_t>{7}, {}, "1", "count");
+    lf::write_provenance(w, lf::Provenance::now(42), &sc);
+    w.commit();
+  }
+  lf::H5Reader r(f);
+  EXPECT_EQ(r.shape("w"), (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(r.integer("n"), (std::vector<std::int64_t>{7}));
+  EXPECT_EQ(r.attr_real("/", "seed"), 42.0);
+  const lf::Scene back = lf::Scene::parse(s, lf::read_scene_text(f.string()), "from");
+  EXPECT_EQ(back.real("a.b"), 2.5);
+  EXPECT_THROW(r.real("missing"), lf::InputError);
+}
+
+TEST(H5, UnreadableInputIsAnInputError) {
+  EXPECT_THROW(lf::H5Reader("/nonexistent/x.h5"), lf::InputError);
+}

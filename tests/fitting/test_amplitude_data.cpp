@@ -1,0 +1,115 @@
+// Reading fit data: CSV (header, comments, extra and text columns) and the HDF5 sweep
+// summary by column name; every kind of bad input is an InputError naming the problem.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "fitting/amplitude_data.hpp"
+
+using namespace lf;
+using namespace lf::fitting;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tmpdir() {
+  auto d = fs::temp_directory_path() / ("lf_fitting_data_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string message_of(const std::string& csv, const DataSelection& sel = {}) {
+  try {
+    amplitude_data(DataTable::from_csv_text(csv, "t.csv"), sel);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(DataTable, CsvWithCommentsTextAndExtraColumns) {
+  const std::string csv =
+      "# a sweep\n"
+      "omega, eps, boundary, A_c_mean, A_c_err, note\n"
+      "30, -0.1, ebc, 0.05, 0.001, x\n"
+      "# interleaved comment\n"
+      "31, -0.07, pbc, 0.06, 0.001, y\n"
+      "32, -0.04, ebc, 0.07, 0.002, z\n";
+  const auto t = DataTable::from_csv_text(csv, "t.csv");
+  EXPECT_EQ(t.rows(), 3u);
+  EXPECT_TRUE(t.has("omega"));
+  EXPECT_TRUE(t.has_text("boundary"));
+  EXPECT_FALSE(t.has("boundary"));
+  const auto d = amplitude_data(t, {});
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d.abscissa, Abscissa::Eps);
+  EXPECT_DOUBLE_EQ(d.x[1], -0.07);
+  EXPECT_DOUBLE_EQ(d.A[2], 0.07);
+  EXPECT_DOUBLE_EQ(d.A_err[2], 0.002);
+  DataSelection s;
+  s.boundary = "ebc";
+  const auto e = amplitude_data(t, s);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_DOUBLE_EQ(e.x[1], -0.04);
+  s.want_omega = true;
+  EXPECT_EQ(amplitude_data(t, s).abscissa, Abscissa::Omega);
+}
+
+TEST(DataTable, OptionalErrorColumn) {
+  const auto d = amplitude_data(DataTable::from_csv_text("eps,A\n-0.1,0.1\n0.1,0.3\n", "t"), {});
+  EXPECT_FALSE(d.weighted());
+}
+
+TEST(DataTable, BadInputIsNamed) {
+  EXPECT_NE(message_of("eps,B\n0.1,0.2\n").find("missing column 'A'"), std::string::npos);
+  EXPECT_NE(message_of("x,A\n0.1,0.2\n").find("missing column 'eps'"), std::string::npos);
+  EXPECT_NE(message_of("omega,A\n30,0.2\n").find("--omega-c"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,0.2\n0.2,0\n").find("row 2"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,-0.2\n").find("> 0"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,nan\n").find("finite"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,inf\n").find("finite"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,\n").find("finite"), std::string::npos);
+  EXPECT_NE(message_of("eps,A,A_err\n0.1,0.2,0\n").find("A_err"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,0.2\n0.3,0.3\n0.1,0.25\n").find("duplicate eps"),
+            std::string::npos);
+  EXPECT_NE(message_of("eps,A\n").find("no data rows"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,0.2,3\n").find("fields"), std::string::npos);
+  EXPECT_NE(message_of("eps,A\n0.1,abc\n").find("not numeric"), std::string::npos);
+  DataSelection s;
+  s.boundary = "dbc";
+  EXPECT_NE(message_of("eps,A,boundary\n0.1,0.2,ebc\n", s).find("no row"), std::string::npos);
+  EXPECT_THROW(DataTable::load("/nonexistent/file.csv"), InputError);
+}
+
+TEST(DataTable, Hdf5SweepSummaryByColumnName) {
+  const auto path = tmpdir() / "summary.h5";
+  {
+    using V = std::vector<double>;
+    H5Writer w(path);
+    w.dimension("point", 4);
+    w.dataset("omega", V{30, 32, 34, 36}, {"point"}, "1/sqrt(d/g)", "drive frequency");
+    w.dataset("eps", V{-0.1, -0.04, 0.02, 0.08}, {"point"}, "1", "bifurcation parameter");
+    w.dataset("A_c_mean", V{0.05, 0.1, 0.3, 0.5}, {"point"}, "1", "mean critical amplitude");
+    w.dataset("A_c_err", V{0.001, 0.002, 0.003, 0.004}, {"point"}, "1", "its error");
+    w.dataset("C_mean", V{1, 2, 3, 4}, {"point"}, "sqrt(g d)", "convection intensity");
+    w.commit();
+  }
+  const auto t = DataTable::load(path);
+  EXPECT_EQ(t.rows(), 4u);
+  EXPECT_TRUE(t.has("C_mean"));
+  const auto d = amplitude_data(t, {});
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_DOUBLE_EQ(d.x[3], 0.08);
+  EXPECT_DOUBLE_EQ(d.A[2], 0.3);
+  EXPECT_DOUBLE_EQ(d.A_err[0], 0.001);
+  DataSelection s;
+  s.want_omega = true;
+  EXPECT_DOUBLE_EQ(amplitude_data(t, s).x[1], 32.0);
+  fs::remove_all(path.parent_path());
+}
