@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/scene.hpp"
+
 namespace lf::app {
 
 // Options every working subcommand takes.
@@ -19,6 +21,10 @@ struct CommonOptions {
   std::optional<std::uint64_t> seed;  // --seed (else the scene's run.seed, if any)
   std::string from;                   // --from OUTPUT.h5: re-run from a file's resolved scene
 };
+
+// The scene a subcommand runs: --from OUTPUT.h5 (the resolved scene stored in an output), else
+// the scene file, else the built-in defaults; then --set. Throws InputError (exit 2).
+lf::Scene load_scene(const lf::SceneSchema& schema, const std::string& file, const CommonOptions& o);
 
 // --json, --quiet; with scene=true also --set and --from.
 void add_common_options(CLI::App* cmd, CommonOptions& o, bool scene = true);
@@ -36,5 +42,6 @@ void register_continuum_amplitude(CLI::App& continuum);
 void register_continuum_ps(CLI::App& continuum);
 void register_fit(CLI::App& app);
 void register_compare(CLI::App& app);
+void register_scenes(CLI::App& app);
 
 }  // namespace lf::app

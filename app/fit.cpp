@@ -24,6 +24,7 @@ struct FitCli {
   double omega_c = std::nan("");
   bool free_omega_c = false;
   int bootstrap = 200;
+  std::size_t skip = 0, thin = 1;
   std::uint64_t seed = 1;
 };
 
@@ -41,8 +42,9 @@ void write_json_file(const std::string& path, const nlohmann::json& j) {
 void print_amplitude_fits(const fitting::AmplitudeFits& f) {
   for (const auto& x : f.fits) {
     const char* p = fitting::noise_name(x.model);
-    fmt::print("{:8s} {} = {:.4g} +- {:.2g} (bootstrap {:.2g})", stationary::name(x.model), p,
-               x.D, x.D_err, x.D_err_bootstrap);
+    fmt::print("{:8s} {} = {:.4g} +- {:.2g}", stationary::name(x.model), p, x.D, x.D_err);
+    if (x.bootstrap_samples > 0 && x.D_err_bootstrap >= 0)
+      fmt::print(" (bootstrap {:.2g}, {} replicates)", x.D_err_bootstrap, x.bootstrap_samples);
     if (x.has_omega_c)
       fmt::print("  omega_c = {:.5g} +- {:.2g}", x.omega_c, x.omega_c_err);
     fmt::print("  chi2/dof = {:.4g}/{}  AIC = {:.4g}  BIC = {:.4g}{}\n", x.chi2, x.dof, x.aic,
@@ -92,8 +94,15 @@ void run_fit(const FitCli& o) {
     if (!std::isnan(o.omega_c) || o.free_omega_c || !o.boundary.empty())
       throw InputError("--omega-c, --free-omega-c and --boundary apply to --data, not --samples");
     const auto spec = fitting::parse_sample_spec(o.samples);
-    const auto r = fitting::load_samples(spec);
-    spdlog::info("maximum-likelihood fit of {} samples from {}", r.size(), o.samples);
+    const auto all = fitting::load_samples(spec);
+    if (o.thin < 1) throw InputError("--thin must be >= 1");
+    if (o.skip >= all.size())
+      throw InputError(fmt::format("--skip {} leaves none of the {} samples of {}", o.skip,
+                                   all.size(), o.samples));
+    std::vector<double> r;
+    for (std::size_t i = o.skip; i < all.size(); i += o.thin) r.push_back(all[i]);
+    spdlog::info("maximum-likelihood fit of {} samples from {} (skip {}, thin {})", r.size(),
+                 o.samples, o.skip, o.thin);
     const auto fits = fitting::fit_sample_models(r, models, o.samples);
     j = fitting::to_json(fits);
     if (!o.common.json) print_sample_fits(fits);
@@ -130,6 +139,11 @@ void register_fit(CLI::App& app) {
   cmd->add_option("--bootstrap", o->bootstrap,
                   "bootstrap replicates to cross-check the standard errors (0: none)");
   cmd->add_option("--seed", o->seed, "seed of the bootstrap");
+  cmd->add_option("--skip", o->skip, "--samples: drop this many leading samples (burn-in)");
+  cmd->add_option("--thin", o->thin,
+                  "--samples: keep every K-th sample (a time series: K ~ 2 x its autocorrelation "
+                  "time in samples makes them nearly independent)")
+      ->type_name("K");
   cmd->add_option("--out", o->out, "also write the JSON summary to this file")->type_name("FILE.json");
   add_common_options(cmd, o->common, /*scene=*/false);
   cmd->callback([o] { run_fit(*o); });

@@ -1,7 +1,74 @@
+// `leidenfrost granular analyze RUN.h5 [--json] [--out FILE]`: the paper's observables
+// from one run file (granular/analysis/run_analysis.hpp); writes RUN.analysis.h5 beside it.
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include "app/commands.hpp"
+#include "common/error.hpp"
+#include "granular/analysis/run_analysis.hpp"
 
 namespace lf::app {
 
-void register_granular_analyze(CLI::App& granular) { add_not_built(granular, "analyze", "the paper's observables from a run file"); }
+namespace {
+
+struct AnalyzeOptions {
+  CommonOptions common;
+  std::string run_file;
+  std::string out;
+  granular::analysis::AnalysisOptions a;
+};
+
+std::string num(const nlohmann::json& j, const char* k) {
+  if (!j.contains(k) || j[k].is_null()) return "n/a";
+  return fmt::format("{:.6g}", j[k].get<double>());
+}
+
+void analyze(const AnalyzeOptions& o) {
+  if (!(o.a.min_occupancy >= 0)) throw InputError("--min-occupancy must be >= 0");
+  if (!(o.a.fit_lo > 0 && o.a.fit_lo < o.a.fit_hi && o.a.fit_hi <= 1))
+    throw InputError(fmt::format("--fit-window {} {}: need 0 < lo < hi <= 1", o.a.fit_lo, o.a.fit_hi));
+  if (o.a.blocks < 1 || o.a.blocks > 1000) throw InputError("--blocks must be in [1, 1000]");
+  if (o.a.hist_bins < 1 || o.a.hist_bins > 100000) throw InputError("--hist-bins must be in [1, 100000]");
+  const std::filesystem::path in(o.run_file);
+  const auto r = granular::analysis::analyze_run(in, o.a);
+  const std::filesystem::path out = o.out.empty() ? granular::analysis::analysis_path_for(in) : std::filesystem::path(o.out);
+  granular::analysis::write_analysis(r, out);
+  nlohmann::json j = r.summary;
+  j["analysis_file"] = out.string();
+  spdlog::info("granular analyze: wrote {}", out.string());
+  if (o.common.json) {
+    emit_json(j);
+  } else {
+    fmt::print("C = {} +- {}   C* = {} +- {}\n", num(j, "C"), num(j, "C_err"), num(j, "C_star"), num(j, "C_star_err"));
+    fmt::print("tau_v = {} +- {} (fit window {} .. {})\n", num(j, "tau_v"), num(j, "tau_v_err"),
+               j["tau_v_fit_window"][0].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][0].get<double>()),
+               j["tau_v_fit_window"][1].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][1].get<double>()));
+    fmt::print("k_c = {} +- {}   lambda_c = {}   S_m = {} +- {}\n", num(j, "k_c"), num(j, "k_c_err"),
+               num(j, "lambda_c"), num(j, "S_m"), num(j, "S_m_err"));
+    fmt::print("<A_c> = {} +- {}   std A_c = {}\n", num(j, "A_c_mean"), num(j, "A_c_err"), num(j, "A_c_std"));
+    fmt::print("LFO frequency = {} (omega_LFO = {})\n", num(j, "lfo_frequency"), num(j, "lfo_omega"));
+  }
+}
+
+}  // namespace
+
+void register_granular_analyze(CLI::App& granular) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  auto* cmd = granular.add_subcommand("analyze", "the paper's observables from a run file");
+  cmd->add_option("run", o->run_file, "run file written by `granular run` (RUN.h5)")->required()->type_name("RUN.h5");
+  cmd->add_option("--out", o->out, "analysis file (default: RUN.analysis.h5 beside the run)")->type_name("FILE");
+  cmd->add_option("--min-occupancy", o->a.min_occupancy,
+                  "bins used by C and F_v: mean particles per bin and sample >= this (default 0.1)");
+  cmd->add_option("--fit-hi", o->a.fit_hi, "tau_v fit window starts where F_v first drops below this (0.5)");
+  cmd->add_option("--fit-lo", o->a.fit_lo, "tau_v fit window ends before F_v first drops below this (0.05)");
+  cmd->add_option("--blocks", o->a.blocks, "blocks for the errors of C, tau_v, k_c, S_m (5)");
+  cmd->add_option("--k-max", o->a.k_max, "k_c is searched in 0 < k <= k_max (0.1; 0: every mode)");
+  cmd->add_option("--hist-bins", o->a.hist_bins, "bins of the A_c histogram (40)");
+  add_common_options(cmd, o->common, false);
+  cmd->callback([o] { analyze(*o); });
+}
 
 }  // namespace lf::app

@@ -1,7 +1,102 @@
+// `leidenfrost granular sweep SWEEP.toml [--out DIR] [--workers N] [--json] [--dry-run]`
+// `mpirun -n K leidenfrost granular sweep SWEEP.toml`: points spread over the K ranks.
+// A thin layer over granular/sweep/ (plan, workers, resume, summary).
+#include <cstdlib>
+#include <memory>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#ifdef LF_HAVE_MPI
+#include <mpi.h>
+#endif
+
 #include "app/commands.hpp"
+#include "common/error.hpp"
+#include "granular/sweep/sweep_runner.hpp"
 
 namespace lf::app {
 
-void register_granular_sweep(CLI::App& granular) { add_not_built(granular, "sweep", "run a sweep of scenes (omega x boundaries x seeds)"); }
+namespace {
+
+struct SweepCliOptions {
+  CommonOptions common;
+  std::string file;
+  std::string out;
+  int workers = 0;
+  bool dry_run = false;
+};
+
+int local_ranks() {
+  for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"})
+    if (const char* s = std::getenv(v)) return std::max(1, std::atoi(s));
+  return 1;
+}
+
+void sweep(const SweepCliOptions& o) {
+  granular::sweep::Plan plan = granular::sweep::load_plan(o.file, o.common.sets);
+  if (!o.out.empty()) plan.out_dir = o.out;
+  if (o.workers < 0) throw InputError("--workers must be >= 0 (0: every core)");
+  if (o.dry_run) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& p : plan.points)
+      pts.push_back({{"name", p.name}, {"omega", p.omega}, {"boundary", p.boundary}, {"seed", p.seed}});
+    if (o.common.json) emit_json({{"points", pts}, {"out", plan.out_dir.string()}});
+    else
+      for (const auto& p : plan.points) fmt::print("{} omega={} boundary={} seed={}\n", p.name, p.omega, p.boundary, p.seed);
+    return;
+  }
+  granular::sweep::SweepOptions so;
+  so.workers = o.workers;
+  so.quiet = o.common.quiet;
+#ifdef LF_HAVE_MPI
+  // app/main.cpp initialises MPI when launched by mpirun (and finalises it).
+  int mpi_on = 0;
+  MPI_Initialized(&mpi_on);
+  if (mpi_on) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &so.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &so.ranks);
+    so.barrier = [] { MPI_Barrier(MPI_COMM_WORLD); };
+    // ranks sharing a machine share its cores
+    if (so.workers == 0 && plan.workers == 0)
+      so.workers = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / local_ranks());
+  }
+#endif
+  const granular::sweep::SweepOutcome res = granular::sweep::run_sweep(plan, so);
+  if (res.interrupted)
+    throw RunError(fmt::format("sweep interrupted; the points' checkpoints are in {}; run the same command "
+                               "again to resume",
+                               plan.out_dir.string()));
+  if (so.rank != 0) return;
+  nlohmann::json j = res.summary;
+  j["ranks"] = so.ranks;
+  j["run_here"] = res.run_here;
+  j["skipped_here"] = res.skipped_here;
+  j["resumed_here"] = res.resumed_here;
+  spdlog::info("sweep: {} of {} points finished; summary in {}", j["finished"].get<std::size_t>(),
+               j["points"].get<std::size_t>(), j["summary_csv"].get<std::string>());
+  if (o.common.json) {
+    emit_json(j);
+  } else {
+    for (const auto& [b, t] : j["transitions"].items())
+      fmt::print("{}: omega_c = {} (<C> = A omega), two-line omega_1 = {}, omega_2 = {}, delta_omega = {}\n", b,
+                 t["omega_c"].dump(), t["omega_1"].dump(), t["omega_2"].dump(), t["delta_omega"].dump());
+  }
+}
+
+}  // namespace
+
+void register_granular_sweep(CLI::App& granular) {
+  auto o = std::make_shared<SweepCliOptions>();
+  auto* cmd = granular.add_subcommand("sweep", "run a sweep of scenes (omega x boundaries x seeds)");
+  cmd->add_option("sweep", o->file, "sweep file (TOML), e.g. configs/sweeps/narrow_ebc.toml")->required()
+      ->type_name("SWEEP.toml");
+  cmd->add_option("--out", o->out, "output directory (overrides sweep.out)")->type_name("DIR");
+  cmd->add_option("--workers", o->workers, "points run at once on this machine (0: every core)");
+  cmd->add_flag("--dry-run", o->dry_run, "list the points and their seeds, run nothing");
+  add_common_options(cmd, o->common, true);
+  cmd->callback([o] { sweep(*o); });
+}
 
 }  // namespace lf::app

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
 
   app::register_fit(app);
   app::register_compare(app);
+  app::register_scenes(app);
 
   int status = 0;
   try {

@@ -25,7 +25,14 @@ void set_command_line(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
     const bool plain = a.find_first_of(" \t\"'\\$") == std::string::npos && !a.empty();
-    s += (i ? " " : "") + (plain ? a : "'" + a + "'");
+    if (i) s += ' ';
+    if (plain) {
+      s += a;
+    } else {
+      s += '\'';
+      s += a;
+      s += '\'';
+    }
   }
   command_line_store() = s;
 }

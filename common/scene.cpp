@@ -61,8 +61,15 @@ std::string range_text(const KeySpec& k) {
     case KeyType::Real:
     case KeyType::RealList: return fmt::format("[{}, {}]", fmt_real(k.lo), fmt_real(k.hi));
     case KeyType::Integer:
-    case KeyType::IntegerList:
-      return fmt::format("[{}, {}]", static_cast<std::int64_t>(k.lo), static_cast<std::int64_t>(k.hi));
+    case KeyType::IntegerList: {
+      // Bounds are held as doubles: beyond 2^63 they would not convert back, so say so in words.
+      auto bound = [](double b) -> std::string {
+        if (b >= 9.2e18) return "max";
+        if (b <= -9.2e18) return "min";
+        return std::to_string(static_cast<std::int64_t>(b));
+      };
+      return fmt::format("[{}, {}]", bound(k.lo), bound(k.hi));
+    }
     case KeyType::Choice: return "one of {" + join(k.choices) + "}";
     case KeyType::StringList:
       return k.choices.empty() ? "strings" : "each one of {" + join(k.choices) + "}";

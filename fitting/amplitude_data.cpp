@@ -35,7 +35,7 @@ AmplitudeData amplitude_data(const DataTable& table_in, const DataSelection& sel
     xcol = "eps";
   } else if (table->has("omega")) {
     throw InputError(d.origin + ": the data is in omega (no column 'eps'): give --omega-c W "
-                     "or --free-omega-c");
+                     "or --free-omega-c (in a report file: fit.omega_c or fit.free_omega_c)");
   } else {
     throw InputError(d.origin + ": missing column 'eps' (or 'omega')");
   }

@@ -6,10 +6,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "common/error.hpp"
 #include "common/h5.hpp"
+
+#include <hdf5.h>
 
 namespace lf::fitting {
 
@@ -49,6 +52,64 @@ bool parse_number(const std::string& s, double& v) {
   errno = 0;
   v = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size();
+}
+
+// A 1-D string dataset (fixed or variable length) as text; nullopt if `name` is not one.
+// H5Reader reads single strings only, so the sweep summary's `boundary` column is read here.
+std::optional<std::vector<std::string>> read_string_column(const std::filesystem::path& path,
+                                                           const std::string& name) {
+  std::optional<std::vector<std::string>> out;
+  H5E_auto2_t old_func = nullptr;
+  void* old_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f >= 0) {
+    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+    if (d >= 0) {
+      const hid_t t = H5Dget_type(d);
+      const hid_t sp = H5Dget_space(d);
+      hsize_t n = 0;
+      if (H5Tget_class(t) == H5T_STRING && H5Sget_simple_extent_ndims(sp) == 1) {
+        H5Sget_simple_extent_dims(sp, &n, nullptr);
+        std::vector<std::string> v(n);
+        if (H5Tis_variable_str(t) > 0) {
+          std::vector<char*> buf(n, nullptr);
+          const hid_t mt = H5Tcopy(H5T_C_S1);
+          H5Tset_size(mt, H5T_VARIABLE);
+          H5Tset_cset(mt, H5Tget_cset(t));  // h5py writes UTF-8: no ASCII<->UTF-8 conversion
+          if (n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0) {
+            for (hsize_t i = 0; i < n; ++i) v[i] = buf[i] ? buf[i] : "";
+            if (n) H5Dvlen_reclaim(mt, sp, H5P_DEFAULT, buf.data());
+            out = std::move(v);
+          }
+          H5Tclose(mt);
+        } else {
+          const std::size_t w = H5Tget_size(t);
+          std::vector<char> buf(n * w + 1, '\0');
+          const hid_t mt = H5Tcopy(H5T_C_S1);
+          H5Tset_size(mt, w);
+          H5Tset_cset(mt, H5Tget_cset(t));
+          H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop a full-width last char
+          if (n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0) {
+            for (hsize_t i = 0; i < n; ++i) {
+              std::string e(buf.data() + i * w, w);
+              v[i] = e.substr(0, e.find('\0'));
+              while (!v[i].empty() && v[i].back() == ' ') v[i].pop_back();
+            }
+            out = std::move(v);
+          }
+          H5Tclose(mt);
+        }
+      }
+      H5Sclose(sp);
+      H5Tclose(t);
+      H5Dclose(d);
+    }
+    H5Fclose(f);
+  }
+  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+  return out;
 }
 
 bool is_hdf5(const std::filesystem::path& p) {
@@ -160,6 +221,18 @@ DataTable DataTable::from_hdf5(const std::filesystem::path& path,
     }
     t.order_.push_back(name);
     t.num_[name] = std::move(v);
+  }
+  // Text columns (the boundary condition of each sweep point).
+  for (const std::string name : {"boundary"}) {
+    if (t.num_.count(name) || !h.exists(name)) continue;
+    auto v = read_string_column(path, name);
+    if (!v) continue;
+    if (!first && v->size() != t.rows_)
+      throw InputError(path.string() + ": dataset '" + name + "' has " + std::to_string(v->size()) +
+                       " rows, the others " + std::to_string(t.rows_));
+    if (first) t.rows_ = v->size(), first = false;
+    t.order_.push_back(name);
+    t.txt_[name] = std::move(*v);
   }
   return t;
 }

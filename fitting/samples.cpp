@@ -1,5 +1,6 @@
 #include "fitting/samples.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -31,9 +32,23 @@ std::vector<double> load_samples(const SampleSpec& s) {
     if (s.dataset.empty())
       throw InputError("samples '" + s.file + "': an HDF5 file needs a dataset: FILE.h5:DATASET");
     H5Reader r(s.file);
-    if (!r.exists(s.dataset))
-      throw InputError("samples '" + s.file + "': no dataset '" + s.dataset + "'");
-    return r.real(s.dataset);
+    // "RE,IM": the modulus of a complex series stored as two datasets (the SH solver's
+    // a_re, a_im).
+    const auto comma = s.dataset.find(',');
+    const std::string re = s.dataset.substr(0, comma);
+    const std::string im = comma == std::string::npos ? "" : s.dataset.substr(comma + 1);
+    for (const auto& n : {re, im})
+      if (!n.empty() && !r.exists(n))
+        throw InputError("samples '" + s.file + "': no dataset '" + n + "'");
+    auto v = r.real(re);
+    if (!im.empty()) {
+      const auto w = r.real(im);
+      if (w.size() != v.size())
+        throw InputError("samples '" + s.file + "': '" + re + "' and '" + im +
+                         "' differ in length");
+      for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::hypot(v[i], w[i]);
+    }
+    return v;
   }
   const DataTable t = DataTable::load(s.file);
   if (!s.dataset.empty()) return t.col(s.dataset);

@@ -74,6 +74,18 @@ SceneSchema build() {
   s.real("observe.column_dx", 1.0, 0.1, 1e3, "d", "column width of n(x, t), v_z(x, t)");
   s.real("observe.xyz_every", 0.0, 0.0, 1e12, "sqrt(d/g)",
          "interval of extended-XYZ particle snapshots (0: none)");
+  // observables issue (granular/observers/): additive keys
+  s.real("observe.transient", 10.0, 0.0, 1e12, "sqrt(d/g)",
+         "fields, windows and columns ignore samples before this time (initial settling)");
+  s.real("observe.window_bin", 2.0, 0.01, 1e3, "d",
+         "bin edge of the short-time window fields (coarser than field_bin keeps RUN.h5 small)");
+  s.real("observe.block_dt", 50.0, 1e-3, 1e12, "sqrt(d/g)",
+         "length of the blocks of the block-averaged v_z field (errors of C)");
+  s.boolean("observe.fields", true, "attach the coarse-grained (x, z) fields observer");
+  s.boolean("observe.columns", true, "attach the column series observer n(x, t), v_z(x, t)");
+  s.boolean("observe.com", true, "attach the centre-of-mass / kinetic-energy observer");
+  s.string("observe.xyz_file", "snapshots.xyz",
+           "extended-XYZ snapshot file (relative paths: to the working directory)");
   return s;
 }
 

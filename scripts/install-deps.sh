@@ -14,6 +14,8 @@ PACKAGES=(
 )
 # Peers for side-by-side benchmarks (bench/peers/); not needed to build or test.
 OPTIONAL=(
+  xmds2  # bench/peers/xmds2_sh.sh (stochastic Swift-Hohenberg side by side)
+  lammps  # bench/peers/lammps_narrow.sh (granular Hookean DEM of the narrow scene)
 )
 
 want=("${PACKAGES[@]}")

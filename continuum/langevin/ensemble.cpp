@@ -14,6 +14,7 @@
 #include "continuum/langevin/reference.hpp"
 #include "continuum/langevin/schemes/euler_maruyama.hpp"
 #include "continuum/langevin/schemes/heun.hpp"
+#include "continuum/langevin/schemes/sra1.hpp"
 #include "continuum/langevin/schemes/strang_split.hpp"
 #include "continuum/langevin/schemes/tamed_euler.hpp"
 
@@ -72,98 +73,124 @@ struct Block {
   std::uint64_t first_div_real = 0;
 };
 
-// Advance n steps; false (with `done` = steps taken) when |a| left the radius or is NaN.
-template <class S>
-inline bool integrate(const S& sch, Rng& rng, const ZigguratTables& zt, double& x, double& y,
-                      std::int64_t n, double r2_div, std::int64_t& done) {
+// Advance L realisations (lanes) n steps in lockstep: their dependency chains interleave,
+// which hides the latency of the divisions and square roots. Each lane does exactly the
+// arithmetic it would do alone, so the grouping never changes a result. A lane that left
+// the divergence radius (or turned NaN) gets its step recorded in div_step (it keeps
+// computing harmless inf/NaN until the group ends). Returns true while any lane is alive.
+template <int L, class S>
+inline bool integrate(const S& sch, Rng* rng, const ZigguratTables& zt, double* x, double* y,
+                      std::int64_t n, double r2_div, std::int64_t step0, std::int64_t* div_step) {
+  double n1[L], n2[L];
+  auto draw = [&] {
+    for (int l = 0; l < L; ++l) {
+      n1[l] = ziggurat_normal(rng[l], zt);
+      n2[l] = ziggurat_normal(rng[l], zt);
+    }
+  };
+  auto check = [&](std::int64_t k) {
+    for (int l = 0; l < L; ++l)
+      if (!(x[l] * x[l] + y[l] * y[l] <= r2_div) && div_step[l] < 0) [[unlikely]]
+        div_step[l] = step0 + k + 1;
+  };
   if constexpr (requires { S::kFused; }) {
-    sch.begin(x, y);
+    for (int l = 0; l < L; ++l) sch.begin(x[l], y[l]);
     for (std::int64_t k = 0; k + 1 < n; ++k) {
-      const double n1 = ziggurat_normal(rng, zt);
-      const double n2 = ziggurat_normal(rng, zt);
-      sch.inner(x, y, n1, n2);
-      if (!(x * x + y * y <= r2_div)) [[unlikely]] {
-        done = k + 1;
-        return false;
+      draw();
+      for (int l = 0; l < L; ++l) sch.inner(x[l], y[l], n1[l], n2[l]);
+      check(k);
+    }
+    draw();
+    for (int l = 0; l < L; ++l) sch.last(x[l], y[l], n1[l], n2[l]);
+    check(n - 1);
+  } else if constexpr (requires { S::kFourNormals; }) {
+    double n3[L], n4[L];
+    for (std::int64_t k = 0; k < n; ++k) {
+      draw();
+      for (int l = 0; l < L; ++l) {
+        n3[l] = ziggurat_normal(rng[l], zt);
+        n4[l] = ziggurat_normal(rng[l], zt);
       }
+      for (int l = 0; l < L; ++l) sch.step(x[l], y[l], n1[l], n2[l], n3[l], n4[l]);
+      check(k);
     }
-    const double n1 = ziggurat_normal(rng, zt);
-    const double n2 = ziggurat_normal(rng, zt);
-    sch.last(x, y, n1, n2);
-    done = n;
-    return x * x + y * y <= r2_div;
-  }
-  for (std::int64_t k = 0; k < n; ++k) {
-    const double n1 = ziggurat_normal(rng, zt);
-    const double n2 = ziggurat_normal(rng, zt);
-    sch.step(x, y, n1, n2);
-    if (!(x * x + y * y <= r2_div)) [[unlikely]] {
-      done = k + 1;
-      return false;
+  } else {
+    for (std::int64_t k = 0; k < n; ++k) {
+      draw();
+      for (int l = 0; l < L; ++l) sch.step(x[l], y[l], n1[l], n2[l]);
+      check(k);
     }
   }
-  done = n;
-  return true;
+  for (int l = 0; l < L; ++l)
+    if (div_step[l] < 0) return true;
+  return false;
 }
 
-template <class S>
-void run_block(const S& sch, const Plan& p, std::uint64_t b, Worker& w, Block& blk,
+// Realisations i0 .. i0+L-1 from t = 0 to the end; their samples binned into the worker's
+// histograms and the block's sums unless they diverged.
+template <int L, class S>
+void run_group(const S& sch, const Plan& p, std::uint64_t i0, Worker& w, Block& blk,
                std::vector<std::vector<double>>& series) {
   const ZigguratTables& zt = ziggurat_tables();
   const EnsembleConfig& c = p.cfg;
-  const std::uint64_t i0 = b * p.block_size, i1 = std::min(c.realisations, i0 + p.block_size);
-  blk.tr_abs.assign(p.n_trace, 0.0);
-  blk.tr_abs2.assign(p.n_trace, 0.0);
   const double two_pi = 2.0 * M_PI;
-  const double phase_scale = p.cfg.phase_bins / two_pi;
-  for (std::uint64_t i = i0; i < i1; ++i) {
-    Rng rng(c.seed, i);
-    double x = 0, y = 0;
+  Rng rng[L];
+  double x[L], y[L];
+  std::int64_t div_step[L];
+  for (int l = 0; l < L; ++l) {
+    rng[l].reseed(c.seed, i0 + l);
+    x[l] = y[l] = 0.0;
+    div_step[l] = -1;
     if (c.init != Init::Zero) {
-      const double r = c.init == Init::Mode ? p.mode : p.sampler(rng.uniform());
-      const double phi = two_pi * rng.uniform();
-      x = r * std::cos(phi);
-      y = r * std::sin(phi);
+      const double r = c.init == Init::Mode ? p.mode : p.sampler(rng[l].uniform());
+      const double phi = two_pi * rng[l].uniform();
+      x[l] = r * std::cos(phi);
+      y[l] = r * std::sin(phi);
     }
-    // Segments of `every` steps; sample after each segment past the burn-in.
-    std::int64_t ns = 0, nt = 0, steps = 0;
-    bool alive = true;
-    w.tr[2 * nt] = std::sqrt(x * x + y * y);
-    w.tr[2 * nt + 1] = x * x + y * y;
-    ++nt;
-    for (std::int64_t seg = 1; seg <= p.n_seg; ++seg) {
-      std::int64_t done = 0;
-      alive = integrate(sch, rng, zt, x, y, p.every, p.r2_div, done);
-      steps += done;
-      if (!alive) break;
-      const double r2 = x * x + y * y;
-      if (seg > p.burn_seg) {
-        w.xy[2 * ns] = x;
-        w.xy[2 * ns + 1] = y;
-        ++ns;
-      }
-      if (seg % p.trace_stride == 0) {
-        w.tr[2 * nt] = std::sqrt(r2);
-        w.tr[2 * nt + 1] = r2;
-        ++nt;
-      }
+  }
+  // Scratch layout: lane l's samples at xy[2 (l S + k)], its trace at tr[2 (l T + k)].
+  const std::int64_t S_ = p.samples_per_real, T_ = p.n_trace;
+  auto trace = [&](std::int64_t k) {
+    for (int l = 0; l < L; ++l) {
+      const double r2 = x[l] * x[l] + y[l] * y[l];
+      w.tr[2 * (l * T_ + k)] = std::sqrt(r2);
+      w.tr[2 * (l * T_ + k) + 1] = r2;
     }
-    blk.steps += steps;
-    if (!alive) {
+  };
+  std::int64_t ns = 0, nt = 0, seg = 0;
+  trace(nt++);
+  for (seg = 1; seg <= p.n_seg; ++seg) {
+    const bool any = integrate<L>(sch, rng, zt, x, y, p.every, p.r2_div, (seg - 1) * p.every, div_step);
+    if (!any) break;
+    if (seg > p.burn_seg) {
+      for (int l = 0; l < L; ++l) {
+        w.xy[2 * (l * S_ + ns)] = x[l];
+        w.xy[2 * (l * S_ + ns) + 1] = y[l];
+      }
+      ++ns;
+    }
+    if (seg % p.trace_stride == 0) trace(nt++);
+  }
+  const std::int64_t full_steps = p.n_seg * p.every;
+  const double phase_scale = c.phase_bins / two_pi;
+  for (int l = 0; l < L; ++l) {
+    const std::uint64_t i = i0 + l;
+    if (div_step[l] >= 0) {
+      blk.steps += div_step[l];
       ++blk.diverged;
-      const double t = static_cast<double>(steps) * c.dt;
+      const double t = static_cast<double>(div_step[l]) * c.dt;
       if (t < blk.first_div) {
         blk.first_div = t;
         blk.first_div_real = i;
       }
       continue;  // a diverged realisation contributes nothing
     }
-    // Survived: bin its samples.
-    const bool keep_series = i < static_cast<std::uint64_t>(c.acf_realisations);
-    std::vector<double>* ser = keep_series ? &series[i] : nullptr;
+    blk.steps += full_steps;
+    std::vector<double>* ser = i < static_cast<std::uint64_t>(c.acf_realisations) ? &series[i] : nullptr;
     if (ser) ser->reserve(std::min<std::size_t>(ns, c.acf_max_samples));
+    const double* xy = &w.xy[2 * l * S_];
     for (std::int64_t k = 0; k < ns; ++k) {
-      const double sx = w.xy[2 * k], sy = w.xy[2 * k + 1];
+      const double sx = xy[2 * k], sy = xy[2 * k + 1];
       const double r2 = sx * sx + sy * sy, r = std::sqrt(r2);
       blk.sum_abs += r;
       blk.sum_abs2 += r2;
@@ -171,17 +198,33 @@ void run_block(const S& sch, const Plan& p, std::uint64_t b, Worker& w, Block& b
       if (f < 0) ++w.below;
       else if (f >= p.n_fine) ++w.above;
       else ++w.fine[static_cast<std::size_t>(f)];
-      int pb = static_cast<int>((std::atan2(sy, sx) + M_PI) * phase_scale);
+      const int pb = static_cast<int>((std::atan2(sy, sx) + M_PI) * phase_scale);
       w.phase[std::clamp(pb, 0, c.phase_bins - 1)]++;
       if (ser && ser->size() < c.acf_max_samples) ser->push_back(r);
     }
     blk.samples += ns;
+    const double* tr = &w.tr[2 * l * T_];
     for (std::int64_t k = 0; k < nt; ++k) {
-      blk.tr_abs[k] += w.tr[2 * k];
-      blk.tr_abs2[k] += w.tr[2 * k + 1];
+      blk.tr_abs[k] += tr[2 * k];
+      blk.tr_abs2[k] += tr[2 * k + 1];
     }
     ++blk.tr_count;
   }
+}
+
+constexpr int kLanes = 4;
+
+template <class S>
+void run_block(const S& sch, const Plan& p, std::uint64_t b, Worker& w, Block& blk,
+               std::vector<std::vector<double>>& series) {
+  const EnsembleConfig& c = p.cfg;
+  const std::uint64_t i0 = b * p.block_size, i1 = std::min(c.realisations, i0 + p.block_size);
+  blk.tr_abs.assign(p.n_trace, 0.0);
+  blk.tr_abs2.assign(p.n_trace, 0.0);
+  std::uint64_t i = i0;
+  if (c.interleave)
+    for (; i + kLanes <= i1; i += kLanes) run_group<kLanes>(sch, p, i, w, blk, series);
+  for (; i < i1; ++i) run_group<1>(sch, p, i, w, blk, series);
 }
 
 Plan make_plan(const EnsembleConfig& cfg) {
@@ -222,8 +265,8 @@ EnsembleResult execute(const Plan& p, const EnsembleHooks& hooks) {
   for (auto& w : workers) {
     w.fine.assign(p.n_fine, 0);
     w.phase.assign(c.phase_bins, 0);
-    w.xy.assign(2 * p.samples_per_real, 0.0);
-    w.tr.assign(2 * p.n_trace, 0.0);
+    w.xy.assign(2 * kLanes * p.samples_per_real, 0.0);
+    w.tr.assign(2 * kLanes * p.n_trace, 0.0);
   }
   std::atomic<std::uint64_t> next{0}, finished{0};
   std::atomic<bool> stopped{false};
@@ -326,6 +369,7 @@ EnsembleResult dispatch_scheme(const Plan& p, const EnsembleHooks& h) {
     case Scheme::Heun: return execute<Heun<Drift<M>>>(p, h);
     case Scheme::Tamed: return execute<TamedEuler<Drift<M>>>(p, h);
     case Scheme::Split: return execute<StrangSplit<Drift<M>>>(p, h);
+    case Scheme::SRA1: return execute<SRA1<Drift<M>>>(p, h);
   }
   throw InputError("unknown scheme");
 }
@@ -346,6 +390,11 @@ EnsembleConfig resolve(const EnsembleConfig& in) {
   require(c.threads >= 1 && c.threads <= 1024, "threads must be in [1, 1024]");
   require(c.acf_realisations >= 0, "acf realisations must be >= 0");
   require(c.trace_points >= 1, "trace points must be >= 1");
+  // The exact OU sub-step of the splitting multiplies by e^(eps dt) and its noise by
+  // e^(2 eps dt): beyond eps dt ~ 350 that overflows a double.
+  require(!(c.scheme == Scheme::Split && c.eq.eps * c.dt > 300.0),
+          "the split scheme needs eps * dt <= 300 (e^(2 eps dt) overflows beyond), got eps * dt = " +
+              std::to_string(c.eq.eps * c.dt));
   const double tau = c.eq.relaxation_time();
   if (c.t_burn < 0) c.t_burn = std::min(10.0 * tau, 0.5 * c.t_end);
   require(c.t_burn < c.t_end, "burn-in must be shorter than the end time");

@@ -43,6 +43,7 @@ struct EnsembleConfig {
   std::size_t acf_max_samples = 1 << 16;  // per series
   int trace_points = 256;                 // ensemble means vs time, at most this many
   double divergence_radius = -1.0;        // < 0: 1e3 * max(1, r_max)
+  bool interleave = true;  // integrate 4 realisations in lockstep (same results, faster)
 };
 
 struct EnsembleResult {

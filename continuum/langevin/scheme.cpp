@@ -16,6 +16,7 @@ constexpr Entry kSchemes[] = {
     {Scheme::Heun, "heun", 2, "stochastic Heun (weak order 2 for additive noise)"},
     {Scheme::Tamed, "tamed", 1, "tamed Euler (never diverges)"},
     {Scheme::Split, "split", 2, "Strang splitting: exact OU + exact radial nonlinear flow"},
+    {Scheme::SRA1, "sra1", 2, "Roessler SRA1 stochastic Runge-Kutta (additive noise)"},
 };
 const Entry& entry(Scheme s) {
   for (const auto& e : kSchemes)
@@ -37,7 +38,7 @@ std::vector<std::string> scheme_names() {
 Scheme scheme_from_name(const std::string& n) {
   for (const auto& e : kSchemes)
     if (n == e.name) return e.s;
-  throw InputError("scheme '" + n + "' is not one of: em, heun, tamed, split");
+  throw InputError("scheme '" + n + "' is not one of: em, heun, tamed, split, sra1");
 }
 
 }  // namespace lf::langevin

@@ -6,9 +6,9 @@
 
 namespace lf::langevin {
 
-enum class Scheme { EulerMaruyama, Heun, Tamed, Split };
+enum class Scheme { EulerMaruyama, Heun, Tamed, Split, SRA1 };
 
-const char* name(Scheme s);                   // "em" | "heun" | "tamed" | "split"
+const char* name(Scheme s);                   // "em" | "heun" | "tamed" | "split" | "sra1"
 Scheme scheme_from_name(const std::string&);  // throws InputError naming the choices
 std::vector<std::string> scheme_names();
 int weak_order(Scheme s);  // theoretical weak order for additive noise

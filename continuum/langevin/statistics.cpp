@@ -67,7 +67,9 @@ double kde_mode(const std::vector<std::int64_t>& fine, double lo, double hi) {
   const double iqr = quant(0.75) - quant(0.25);
   double spread = sd;
   if (iqr > 0) spread = std::min(sd, iqr / 1.34);
-  const double h = std::max(0.9 * spread * std::pow(N, -0.2), 0.5 * w);
+  // n^(-1/7): the rate that balances bias and noise for the mode (the derivative of the
+  // density), wider than the n^(-1/5) that is optimal for the density itself.
+  const double h = std::max(0.9 * spread * std::pow(N, -1.0 / 7.0), 0.5 * w);
   const int reach = static_cast<int>(std::ceil(4.0 * h / w));
   std::vector<double> kern(2 * reach + 1);
   for (int k = -reach; k <= reach; ++k) kern[k + reach] = std::exp(-0.5 * (k * w / h) * (k * w / h));
@@ -114,7 +116,7 @@ double autocorrelation_time(const std::vector<std::vector<double>>& series, doub
   const double c0 = cov(0);
   if (!(c0 > 0)) return std::numeric_limits<double>::quiet_NaN();
   double tau = 0.5;  // in samples
-  const std::size_t kmax = len / 4;
+  const std::size_t kmax = len / 2;  // series are pooled, so half the length still averages many pairs
   for (std::size_t k = 1; k <= kmax; ++k) {
     tau += cov(k) / c0;
     if (static_cast<double>(k) >= 5.0 * tau) {

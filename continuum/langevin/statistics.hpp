@@ -24,13 +24,13 @@ double l1_to_exact(const std::vector<std::int64_t>& counts, std::int64_t below, 
 double l1_noise_floor(const std::vector<double>& edges, const RadialReference& ref, double n_eff);
 
 // Most probable |a|: maximum of a Gaussian kernel density estimate on the fine histogram
-// (Silverman's bandwidth 0.9 min(sd, IQR/1.34) n^(-1/5)), refined by a parabola.
+// (bandwidth 0.9 min(sd, IQR/1.34) n^(-1/7), the mode-estimation rate), refined by a parabola.
 double kde_mode(const std::vector<std::int64_t>& fine_counts, double lo, double hi);
 
 // Integrated autocorrelation time of series sampled every dt_sample (pooled over the
 // series, mean removed per series), tau = dt_sample (1/2 + sum_k rho_k) with Sokal's
 // automatic window (smallest W >= 5 tau(W)/dt_sample). NaN when no series has 4+ samples;
-// *window_ok = false when the window hit a quarter of the series length (tau unresolved).
+// *window_ok = false when the window hit half the series length (tau unresolved).
 double autocorrelation_time(const std::vector<std::vector<double>>& series, double dt_sample,
                             bool* window_ok = nullptr);
 

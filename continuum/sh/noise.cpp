@@ -30,13 +30,13 @@ Noise::Noise(const Scheme& scheme, const Semilinear& p) : s_(p.modes(), 0.0) {
 
 void Noise::apply(cplx* w, Rng& rng) const {
   const std::size_t m = s_.size();
-  w[0] += s_[0] * rng.normal();
+  w[0] += s_[0] * normal_(rng);
   for (std::size_t i = 1; i + 1 < m; ++i) {
-    const double re = rng.normal();
-    const double im = rng.normal();
+    const double re = normal_(rng);
+    const double im = normal_(rng);
     w[i] += cplx(s_[i] * re, s_[i] * im);
   }
-  w[m - 1] += s_[m - 1] * rng.normal();  // Nyquist: real
+  w[m - 1] += s_[m - 1] * normal_(rng);  // Nyquist: real
 }
 
 }  // namespace lf::sh

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/rng.hpp"
+#include "continuum/sh/normal.hpp"
 #include "continuum/sh/schemes/scheme.hpp"
 
 namespace lf::sh {
@@ -32,6 +33,7 @@ class Noise {
  private:
   std::vector<double> s_;
   bool active_ = false;
+  Ziggurat normal_;
 };
 
 }  // namespace lf::sh

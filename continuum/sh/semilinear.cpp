@@ -13,6 +13,7 @@ Semilinear::Semilinear(const Model& model, const Grid& grid, Dealias dealias, Pl
   for (std::size_t i = 0; i < m; ++i) {
     lambda_[i] = model.linear(grid.k(i));
     mask_[i] = grid.kept(i, dealias) ? 1.0 : 0.0;
+    mask_over_n_.push_back(mask_[i] / static_cast<double>(grid.N));
     max_abs_lambda_ = std::max(max_abs_lambda_, std::abs(lambda_[i]));
   }
 }
@@ -23,8 +24,8 @@ void Semilinear::nonlinear(const cplx* in, cplx* out) {
   std::memcpy(static_cast<void*>(s), in, sizeof(cplx) * m);
   spectral_.backward();
   model_.nonlinear(spectral_.real(), spectral_.real(), n);
-  spectral_.forward();
-  const double* mk = mask_.data();
+  spectral_.forward_unscaled();  // the 1/N is folded into the mask
+  const double* mk = mask_over_n_.data();
   for (std::size_t i = 0; i < m; ++i) out[i] = mk[i] * s[i];
 }
 

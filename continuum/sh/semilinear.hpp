@@ -36,7 +36,7 @@ class Semilinear {
   Grid grid_;
   Dealias dealias_;
   Spectral spectral_;
-  std::vector<double> lambda_, mask_;
+  std::vector<double> lambda_, mask_, mask_over_n_;
   double max_abs_lambda_ = 0.0;
 };
 

@@ -22,7 +22,7 @@ struct SolverOptions {
   std::string scheme = "etdrk4";
   double dt = 0.1;
   std::uint64_t seed = 1;
-  int check_every = 16;  // blow-up check stride (steps)
+  int check_every = 1;  // blow-up check stride (steps); O(N/2) per check, cheap next to the FFTs
 };
 
 class Solver {

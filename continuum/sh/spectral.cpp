@@ -85,6 +85,8 @@ void Spectral::forward() {
   for (std::size_t i = 0; i < m; ++i) spec_[i] *= s;
 }
 
+void Spectral::forward_unscaled() { fftw_execute(static_cast<fftw_plan>(fwd_)); }
+
 void Spectral::backward() { fftw_execute(static_cast<fftw_plan>(bwd_)); }
 
 void Spectral::forward(const double* in, cplx* out) {

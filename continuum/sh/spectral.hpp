@@ -35,6 +35,8 @@ class Spectral {
   cplx* spec() { return spec_; }
   // real() -> spec(), scaled by 1/N; real() is preserved.
   void forward();
+  // real() -> spec() without the 1/N (callers that fold it into their own factors).
+  void forward_unscaled();
   // spec() -> real(); spec() is destroyed (FFTW c2r overwrites its input).
   void backward();
 

@@ -36,7 +36,9 @@ void check_variance(const std::string& scheme, double dt, double T) {
     const double expect = q / (2 * std::abs(lam));
     const double measured = real_mode ? sum_re[m] / n : 0.5 * (sum_re[m] + sum_im[m]) / n;
     EXPECT_NEAR(measured / expect, 1.0, 0.02) << scheme << " dt=" << dt << " mode " << m;
-    if (real_mode) EXPECT_EQ(sum_im[m], 0.0) << "real mode " << m << " got an imaginary part";
+    if (real_mode) {
+      EXPECT_EQ(sum_im[m], 0.0) << "real mode " << m << " got an imaginary part";
+    }
   }
 }
 

@@ -5,7 +5,8 @@
 //    Uhlenbeck, for either sign of eps): a' = e^(eps h) a + sqrt(D expm1(2 eps h)/(2 eps)) N;
 // N: the nonlinearity da/dt = -|a|^(2m) a, whose radius has the closed-form flow
 //    r(t) = r0 (1 + 2m r0^(2m) t)^(-1/(2m)) at fixed phase.
-// Both sub-flows are exact and N contracts, so the scheme never diverges at any h; with the
+// Both sub-flows are exact and N contracts, so the scheme never diverges at any h (up to
+// eps h <= 300, where e^(2 eps h) would overflow; resolve() enforces it); with the
 // nonlinearity off (Model::Linear) it is the exact OU update, exact at any h.
 #include <cmath>
 

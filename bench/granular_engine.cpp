@@ -1,0 +1,65 @@
+// Speed of the event-driven engine: collisions (pair + wall + floor) per second on
+//  - the elastic hard-sphere gas, N = 4000, packing fraction 0.3 (periodic cube);
+//  - the paper's narrow (N = 3000) and wide (N = 24000) EBC scenes at omega = 33, after
+//    20 time units of fluidisation;
+// plus events per second (cell crossings included) and engine bytes per sphere.
+// Figures: bench/results/granular_engine.md.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "common/scene.hpp"
+#include "granular/scene_schema.hpp"
+#include "granular/simulation.hpp"
+
+namespace {
+
+using lf::granular::Simulation;
+
+// Run from the repository root, or set LF_SOURCE_DIR.
+std::string source_dir() {
+  const char* d = std::getenv("LF_SOURCE_DIR");
+  return d ? d : ".";
+}
+
+void measure(benchmark::State& st, Simulation& sim, double chunk) {
+  const auto c0 = sim.events();
+  for (auto _ : st) sim.run(chunk);
+  const auto& c = sim.events();
+  st.counters["collisions_per_s"] =
+      benchmark::Counter(static_cast<double>(c.collisions() - c0.collisions()), benchmark::Counter::kIsRate);
+  st.counters["events_per_s"] =
+      benchmark::Counter(static_cast<double>(c.total() - c0.total()), benchmark::Counter::kIsRate);
+  st.counters["bytes_per_sphere"] = static_cast<double>(sim.memory_bytes()) / sim.n_particles();
+  st.counters["N"] = static_cast<double>(sim.n_particles());
+}
+
+void BM_ElasticGas4000Phi03(benchmark::State& st) {
+  const auto sc = lf::Scene::defaults(
+      lf::granular::granular_schema(),
+      {"box.x_boundary=\"pbc\"", "box.y_boundary=\"pbc\"", "box.z_boundary=\"pbc\"", "gravity.g=0.0",
+       "particles.n=4000", "particles.packing_fraction=0.3", "particles.restitution=1.0",
+       "particles.tc=0.0"});
+  Simulation sim(sc);
+  sim.run(2.0);  // off the lattice
+  measure(st, sim, 0.05);  // ~ 10^4 collisions per iteration
+}
+
+void vibrated(benchmark::State& st, const std::string& config) {
+  const auto sc = lf::Scene::load(lf::granular::granular_schema(),
+                                  source_dir() + "/configs/granular/" + config);
+  Simulation sim(sc);
+  sim.run(20.0);  // fall onto the floor and fluidise
+  measure(st, sim, 0.02);
+}
+
+void BM_NarrowEbcOmega33(benchmark::State& st) { vibrated(st, "narrow_ebc.toml"); }
+void BM_WideEbcOmega33(benchmark::State& st) { vibrated(st, "wide_ebc.toml"); }
+
+}  // namespace
+
+BENCHMARK(BM_ElasticGas4000Phi03)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_NarrowEbcOmega33)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_WideEbcOmega33)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_MAIN();

@@ -1,0 +1,257 @@
+#include "fitting/report/html.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace lf::fitting::report {
+
+using nlohmann::json;
+
+std::string base64(const std::string& in) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8 | (unsigned char)in[i + 2];
+    out += t[v >> 18 & 63], out += t[v >> 12 & 63], out += t[v >> 6 & 63], out += t[v & 63];
+  }
+  if (i + 1 == in.size()) {
+    const unsigned v = (unsigned char)in[i] << 16;
+    out += t[v >> 18 & 63], out += t[v >> 12 & 63], out += "==";
+  } else if (i + 2 == in.size()) {
+    const unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8;
+    out += t[v >> 18 & 63], out += t[v >> 12 & 63], out += t[v >> 6 & 63], out += '=';
+  }
+  return out;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+namespace {
+
+std::string num(const json& v, const char* f = "{:.4g}") {
+  if (!v.is_number()) return "&ndash;";
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) return "&ndash;";
+  return fmt::format(fmt::runtime(f), x);
+}
+
+std::string pm(const json& obj, const std::string& key) {
+  if (!obj.contains(key)) return "&ndash;";
+  std::string s = num(obj[key]);
+  if (obj.contains(key + "_err")) s += " &plusmn; " + num(obj[key + "_err"], "{:.2g}");
+  return s;
+}
+
+class Page {
+ public:
+  void h2(const std::string& id, const std::string& t) {
+    o_ << "<h2 id=\"" << id << "\">" << html_escape(t) << "</h2>\n";
+  }
+  void p(const std::string& html) { o_ << "<p>" << html << "</p>\n"; }
+  void missing(const std::string& t) { o_ << "<p class=\"missing\">" << html_escape(t) << "</p>\n"; }
+  void figure(const std::map<std::string, std::string>& figs, const std::string& name,
+              const std::string& caption) {
+    auto it = figs.find(name);
+    if (it == figs.end()) return;
+    o_ << "<figure><img alt=\"" << html_escape(name) << "\" src=\"data:image/png;base64,"
+       << base64(it->second) << "\"><figcaption>" << caption << "</figcaption></figure>\n";
+  }
+  void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
+    o_ << "<table><tr>";
+    for (const auto& h : head) o_ << "<th>" << h << "</th>";
+    o_ << "</tr>\n";
+    for (const auto& r : rows) {
+      o_ << "<tr>";
+      for (const auto& c : r) o_ << "<td>" << c << "</td>";
+      o_ << "</tr>\n";
+    }
+    o_ << "</table>\n";
+  }
+  void raw(const std::string& s) { o_ << s; }
+  std::string str() const { return o_.str(); }
+
+ private:
+  std::ostringstream o_;
+};
+
+bool any_sweep_has(const json& d, const std::string& c) {
+  for (const auto& s : d["sweeps"])
+    if (s["columns"].contains(c)) return true;
+  return false;
+}
+
+void missing_list(Page& pg, const json& d, const std::string& key) {
+  if (!d["missing"].contains(key)) return;
+  for (const auto& m : d["missing"][key]) pg.missing(m.get<std::string>());
+}
+
+}  // namespace
+
+std::string render_html(const json& d, const std::map<std::string, std::string>& figs) {
+  Page pg;
+  const std::string title = d.value("title", "report");
+  pg.raw("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
+         html_escape(title) + "</title>\n<style>\n"
+         "body{font-family:sans-serif;max-width:60em;margin:2em auto;padding:0 1em;color:#222}\n"
+         "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #bbb;"
+         "padding:0.2em 0.6em;text-align:right}th{background:#eee}\n"
+         "figure{margin:1em 0}img{max-width:100%}figcaption{font-size:0.9em;color:#444}\n"
+         ".missing{color:#a40;font-style:italic}code{background:#f4f4f4}\n"
+         "</style></head><body>\n");
+  pg.raw("<h1>" + html_escape(title) + "</h1>\n");
+  const auto& prov = d.value("provenance", json::object());
+  pg.p(fmt::format("Written {} by leidenfrost {} (git {}) from <code>{}</code>.",
+                   html_escape(prov.value("start_time", "")), html_escape(prov.value("version", "")),
+                   html_escape(prov.value("git_revision", "")),
+                   html_escape(d.value("report_file", ""))));
+  pg.raw("<p>Sections: <a href=\"#convection\">convection intensity</a> &middot; <a "
+         "href=\"#tau\">correlation time</a> &middot; <a href=\"#structure\">structure "
+         "factor</a> &middot; <a href=\"#amplitude\">critical amplitude</a> &middot; <a "
+         "href=\"#ps\">P<sub>s</sub>(|a|)</a> &middot; <a href=\"#cost\">cost</a></p>\n");
+
+  // --- convection intensity
+  pg.h2("convection", "Convection intensity");
+  if (!any_sweep_has(d, "C_mean")) {
+    pg.missing("No input: no sweep summary with a C_mean column, so no <C>(omega) and no C*(eps).");
+  } else {
+    pg.figure(figs, "C_omega",
+              "&lang;C&rang;<sub>t</sub>(&omega;) (paper eq. convection_intensity) with the A&omega; "
+              "line (gray) and &omega;<sub>c</sub> (dashed) as each sweep defined it.");
+    pg.figure(figs, "C_star", "C* = &lang;C&rang;<sub>t</sub>/A&omega; against &epsilon;, each boundary condition.");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& s : d["sweeps"])
+      rows.push_back({html_escape(s["label"].get<std::string>()), num(s.value("omega_c", json()), "{:.4g}"),
+                      num(d["paper"]["omega_c"]) + " &plusmn; 0.1"});
+    pg.table({"sweep", "&omega;<sub>c</sub> (from its &epsilon;)", "paper (narrow EBC/PBC)"}, rows);
+  }
+  missing_list(pg, d, "sweeps");
+
+  // --- tau_v
+  pg.h2("tau", "Correlation time of the fluctuating velocity");
+  if (d["tau_fits"].empty()) {
+    pg.missing("No input: no sweep summary with tau_v and eps columns.");
+  } else {
+    pg.figure(figs, "tau_v", "&omega;&tau;<sub>v</sub> against |&epsilon;| below onset, with the power "
+                             "law &omega;&tau;<sub>v</sub> ~ |&epsilon;|<sup>&minus;&xi;</sup> fitted (dashed).");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& t : d["tau_fits"])
+      rows.push_back({html_escape(t["label"].get<std::string>()),
+                      t.contains("error") ? html_escape(t["error"].get<std::string>()) : pm(t, "xi"),
+                      num(t.value("n", json())), num(d["paper"]["xi"]) + " &plusmn; 0.02"});
+    pg.table({"sweep", "&xi;", "points", "paper (narrow)"}, rows);
+  }
+
+  // --- structure factor
+  pg.h2("structure", "Static structure factor");
+  if (d["structure"].empty()) {
+    pg.missing("No S(k) curves: no per-run analysis file with k and S_k.");
+  } else {
+    pg.figure(figs, "S_k", "S(k), k = 1/&lambda;.");
+  }
+  missing_list(pg, d, "structure");
+  if (any_sweep_has(d, "k_c")) pg.figure(figs, "k_c", "k<sub>c</sub>(&epsilon;), the position of the maximum of S(k).");
+  else pg.missing("No input: no sweep summary with a k_c column.");
+  if (any_sweep_has(d, "S_m")) pg.figure(figs, "S_m", "S<sub>m</sub> = max S(k) against &epsilon;.");
+  else pg.missing("No input: no sweep summary with an S_m column.");
+
+  // --- amplitude fits
+  pg.h2("amplitude", "Critical amplitude and the noise intensity");
+  if (d["amplitude_fits"].empty()) {
+    pg.missing("No input: no sweep summary with an A_c_mean column, so no fit of eta or sigma.");
+    pg.figure(figs, "A_c", "The most probable |a| of the exact P<sub>s</sub> at the paper's &eta; "
+                           "(cubic, eq. a_max) and &sigma; range (quintic, eq. a_max5): theory only.");
+  } else {
+    pg.figure(figs, "A_c",
+              "&lang;A<sub>c</sub>&rang;<sub>t</sub> with the cubic (dotted, eq. a_max) and quintic "
+              "(dashed, eq. a_max5) fits, the most probable |a| of the exact P<sub>s</sub>; gray: the "
+              "paper's &eta; and &sigma; range.");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& f : d["amplitude_fits"]) {
+      const std::string label = html_escape(f["label"].get<std::string>());
+      if (f.contains("error")) {
+        rows.push_back({label, "fit failed", html_escape(f["error"].get<std::string>()), "", "", "", "", ""});
+        continue;
+      }
+      const auto& r = f["result"];
+      for (const char* m : {"cubic", "quintic"}) {
+        if (!r.contains(m)) continue;
+        const auto& x = r[m];
+        const std::string p = std::string(m) == "cubic" ? "eta" : "sigma";
+        const std::string paper =
+            p == "eta" ? num(d["paper"]["eta"])
+                       : num(d["paper"]["sigma_lo"]) + " to " + num(d["paper"]["sigma_hi"]);
+        rows.push_back({label, m, pm(x, p) + (x.contains(p + "_err_bootstrap")
+                                                  ? " (bootstrap " + num(x[p + "_err_bootstrap"], "{:.2g}") + ")"
+                                                  : ""),
+                        paper,
+                        x.contains("omega_c")      ? pm(x, "omega_c")
+                        : f.value("x_name", "") == "omega" ? std::string("given")
+                                                           : std::string("&ndash; (data in &epsilon;)"),
+                        num(x["chi2"]) + " / " + num(x["dof"]), num(x["aic"]),
+                        r.value("preferred", "") == m ? "preferred" : ""});
+      }
+    }
+    pg.table({"data", "model", "&eta; or &sigma; (Jacobian error)", "paper", "&omega;<sub>c</sub>",
+              "&chi;<sup>2</sup> / dof", "AIC", ""},
+             rows);
+  }
+
+  // --- P_s
+  pg.h2("ps", "Stationary distribution of |a|");
+  pg.figure(figs, "P_s", "P<sub>s</sub>(|a|): histograms from the particles, the Swift-Hohenberg "
+                         "solver and the Langevin integrator, and the exact P<sub>s</sub> (dashed).");
+  if (d["ps"].value("theory_only", false))
+    pg.missing("No input fixes the parameters of P_s: the curves are the exact P_s at the paper's "
+               "eta and sigma (theory only, no data).");
+  missing_list(pg, d, "ps");
+  if (!d["ps"]["mle"].empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& f : d["ps"]["mle"])
+      for (const char* m : {"cubic", "quintic"}) {
+        if (!f["result"].contains(m)) continue;
+        const auto& x = f["result"][m];
+        const std::string p = std::string(m) == "cubic" ? "eta" : "sigma";
+        rows.push_back({html_escape(f["input"].get<std::string>()), m, pm(x, "eps"), pm(x, p),
+                        num(x["log_likelihood"], "{:.7g}"), num(x["n"], "{:.0f}"),
+                        f["result"].value("preferred", "") == m ? "preferred" : ""});
+      }
+    pg.table({"samples", "model", "&epsilon;", "&eta; or &sigma;", "log L", "n", ""}, rows);
+    pg.p("Maximum likelihood with the exact P<sub>s</sub>; errors assume independent samples "
+         "(a correlated time series has fewer effective samples).");
+  }
+
+  // --- cost
+  pg.h2("cost", "Cost of each input");
+  if (d["costs"].empty()) {
+    pg.missing("No input files, so no costs.");
+  } else {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& c : d["costs"])
+      rows.push_back({html_escape(c["input"].get<std::string>()), html_escape(c["kind"].get<std::string>()),
+                      num(c.value("wall_seconds", json()), "{:.4g}"),
+                      c["work"].is_number() ? num(c["work"], "{:.4g}") + " " + c["work_unit"].get<std::string>()
+                                            : "&ndash;"});
+    pg.table({"input", "level of description", "wall time (s)", "work"}, rows);
+    pg.p("&ndash;: the input does not record it.");
+  }
+  pg.raw("</body></html>\n");
+  return pg.str();
+}
+
+}  // namespace lf::fitting::report

@@ -1,0 +1,434 @@
+#include "fitting/report/report_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "continuum/stationary/stationary.hpp"
+#include "fitting/data_table.hpp"
+#include "fitting/fit_summary.hpp"
+#include "fitting/power_law.hpp"
+#include "fitting/samples.hpp"
+
+namespace lf::fitting::report {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string stem(const std::string& path) { return fs::path(path).filename().string(); }
+
+// A mode curve on `n` points of [lo, hi] in eps.
+std::vector<double> linspace(double lo, double hi, int n) {
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i) v[i] = lo + (hi - lo) * i / (n - 1);
+  return v;
+}
+
+std::vector<double> mode_curve(stationary::Model m, const std::vector<double>& eps, double D) {
+  std::vector<double> a;
+  for (double e : eps) a.push_back(stationary::mode(m, e, D));
+  return a;
+}
+
+json ps_curve(const std::string& label, stationary::Model m, double eps, double D) {
+  const stationary::Distribution P(m, eps, D);
+  std::vector<double> r, p;
+  P.table(400, r, p);
+  return {{"label", label}, {"r", r}, {"p", p}};
+}
+
+std::optional<double> try_attr(const H5Reader& h, const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    try {
+      return h.attr_real("/", n);
+    } catch (const std::exception&) {
+    }
+    try {
+      if (h.exists(n) && h.shape(n).empty()) return h.real(n).at(0);
+    } catch (const std::exception&) {
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> try_attr_string(const H5Reader& h, const std::string& name) {
+  try {
+    return h.attr_string("/", name);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+struct Group {
+  std::string label;
+  DataTable table;
+};
+
+std::vector<Group> sweep_groups(const std::string& file, const DataTable& t) {
+  if (!t.has_text("boundary")) return {{stem(file), t}};
+  std::vector<Group> g;
+  std::set<std::string> seen;
+  for (const auto& b : t.text("boundary"))
+    if (seen.insert(b).second) g.push_back({stem(file) + " [" + b + "]", t.where("boundary", b)});
+  return g;
+}
+
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double finite_sum(const std::vector<double>& v, bool& any) {
+  double s = 0;
+  for (double x : v)
+    if (std::isfinite(x)) s += x, any = true;
+  return s;
+}
+
+void gather_sweeps(const Scene& sc, json& out) {
+  const auto files = sc.string_list("inputs.sweeps");
+  json sweeps = json::array(), fits = json::array(), taus = json::array();
+  const auto models = models_from_option(sc.str("fit.model"));
+  const double A = sc.real("drive.A");
+  for (const auto& file : files) {
+    DataTable t;
+    try {
+      t = DataTable::load(file);
+    } catch (const InputError& e) {
+      out["missing"]["sweeps"].push_back(fmt::format("{}: {}", file, e.what()));
+      continue;
+    }
+    bool anyw = false, anye = false;
+    const double wall = finite_sum(t.col_or_nan("wall_seconds"), anyw);
+    const double events = finite_sum(t.col_or_nan("events"), anye);
+    out["costs"].push_back({{"input", file},
+                            {"kind", "granular sweep (event-driven particles)"},
+                            {"points", t.rows()},
+                            {"wall_seconds", anyw ? json(wall) : json(nullptr)},
+                            {"work", anye ? json(events) : json(nullptr)},
+                            {"work_unit", "events"}});
+    for (auto& g : sweep_groups(file, t)) {
+      json s;
+      s["label"] = g.label;
+      s["file"] = file;
+      json cols;
+      for (const auto& c : sweep_summary_columns())
+        if (g.table.has(c)) cols[c] = g.table.col(c);
+      // C* = <C>/(A omega) when the file has C_mean and omega but no C_star.
+      if (!g.table.has("C_star") && g.table.has("C_mean") && g.table.has("omega") && A > 0) {
+        std::vector<double> cs, cse;
+        const auto& C = g.table.col("C_mean");
+        const auto& w = g.table.col("omega");
+        const auto Ce = g.table.col_or_nan("C_err");
+        for (std::size_t i = 0; i < C.size(); ++i) {
+          cs.push_back(C[i] / (A * w[i]));
+          cse.push_back(Ce[i] / (A * w[i]));
+        }
+        cols["C_star"] = cs;
+        cols["C_star_err"] = cse;
+      }
+      s["columns"] = cols;
+      // omega_c as the sweep defined it: eps = (omega - omega_c)/omega_c.
+      if (g.table.has("omega") && g.table.has("eps")) {
+        std::vector<double> wc;
+        const auto& w = g.table.col("omega");
+        const auto& e = g.table.col("eps");
+        for (std::size_t i = 0; i < w.size(); ++i) wc.push_back(w[i] / (1 + e[i]));
+        s["omega_c"] = median(wc);
+      }
+      sweeps.push_back(s);
+
+      // <A_c>(eps): cubic and quintic fits.
+      if (!g.table.first_of({"A_c_mean", "A"}).empty()) {
+        json f{{"label", g.label}};
+        try {
+          DataSelection sel;
+          FitOptions fo;
+          fo.free_omega_c = sc.boolean("fit.free_omega_c");
+          fo.omega_c = sc.real("fit.omega_c");
+          sel.want_omega = fo.free_omega_c || fo.omega_c > 0;
+          AmplitudeData d = amplitude_data(g.table, sel);
+          const auto r = fit_amplitudes(d, models, fo, static_cast<int>(sc.integer("fit.bootstrap")),
+                                        static_cast<std::uint64_t>(sc.integer("fit.seed")));
+          f["result"] = to_json(r);
+          f["x_name"] = d.abscissa == Abscissa::Omega ? "omega" : "eps";
+          f["x"] = d.x;
+          f["A"] = d.A;
+          f["A_err"] = d.A_err;
+          const auto [lo, hi] = std::minmax_element(d.x.begin(), d.x.end());
+          const auto xs = linspace(*lo, *hi, 300);
+          json curves;
+          curves["x"] = xs;
+          for (const auto& m : r.fits) {
+            std::vector<double> y;
+            for (double x : xs) y.push_back(m.curve.value(x, m.p.data()));
+            curves[stationary::name(m.model)] = y;
+          }
+          f["curves"] = curves;
+        } catch (const InputError& e) {
+          f["error"] = e.what();
+        }
+        fits.push_back(f);
+      }
+
+      // tau_v below onset: omega tau_v ~ |eps|^-xi.
+      if (g.table.has("tau_v") && g.table.has("eps")) {
+        json p{{"label", g.label}};
+        const auto& e = g.table.col("eps");
+        const auto& tau = g.table.col("tau_v");
+        const auto terr = g.table.col_or_nan("tau_v_err");
+        const bool has_w = g.table.has("omega");
+        const auto w = g.table.col_or_nan("omega");
+        std::vector<double> ex, y, ye;
+        bool errs = g.table.has("tau_v_err");
+        for (std::size_t i = 0; i < e.size(); ++i) {
+          if (!(e[i] < sc.real("fit.tau_eps_max"))) continue;
+          const double s = has_w ? w[i] : 1.0;
+          ex.push_back(e[i]);
+          y.push_back(s * tau[i]);
+          ye.push_back(s * terr[i]);
+        }
+        p["y_name"] = has_w ? "omega tau_v" : "tau_v";
+        p["eps"] = ex;
+        p["y"] = y;
+        p["y_err"] = ye;
+        try {
+          const auto pl = fit_power_law(ex, y, errs ? ye : std::vector<double>{});
+          p["xi"] = pl.xi;
+          p["xi_err"] = pl.xi_err;
+          p["c"] = pl.c;
+          p["n"] = pl.n;
+          std::vector<double> ax;
+          for (double v : ex)
+            if (std::isfinite(v) && v != 0) ax.push_back(std::abs(v));
+          if (!ax.empty()) {
+            const auto [lo, hi] = std::minmax_element(ax.begin(), ax.end());
+            std::vector<double> cx, cy;
+            for (int i = 0; i < 100; ++i) {
+              const double a = *lo * std::pow(*hi / *lo, i / 99.0);
+              cx.push_back(a);
+              cy.push_back(pl(a));
+            }
+            p["curve_abs_eps"] = cx;
+            p["curve_y"] = cy;
+          }
+        } catch (const InputError& ex_) {
+          p["error"] = ex_.what();
+        }
+        taus.push_back(p);
+      }
+    }
+  }
+  out["sweeps"] = sweeps;
+  out["amplitude_fits"] = fits;
+  out["tau_fits"] = taus;
+  if (files.empty()) out["missing"]["sweeps"].push_back("no sweep summary named (inputs.sweeps)");
+}
+
+void gather_structure(const Scene& sc, json& out) {
+  json curves = json::array();
+  static const std::vector<std::pair<std::string, std::string>> names = {
+      {"k", "S_k"}, {"k", "S"}, {"structure/k", "structure/S_k"}, {"structure/k", "structure/S"}};
+  for (const auto& file : sc.string_list("inputs.structure")) {
+    try {
+      H5Reader h(file);
+      bool found = false;
+      for (const auto& [kn, sn] : names) {
+        if (!h.exists(kn) || !h.exists(sn)) continue;
+        json c{{"label", stem(file)}, {"k", h.real(kn)}, {"S", h.real(sn)}};
+        if (auto e = try_attr(h, {"eps"})) c["label"] = fmt::format("{} (eps = {:.3g})", stem(file), *e);
+        curves.push_back(c);
+        found = true;
+        break;
+      }
+      if (!found)
+        out["missing"]["structure"].push_back(file + ": no datasets k and S_k (or S)");
+    } catch (const std::exception& e) {
+      out["missing"]["structure"].push_back(fmt::format("{}: {}", file, e.what()));
+    }
+  }
+  if (sc.string_list("inputs.structure").empty())
+    out["missing"]["structure"].push_back("no per-run analysis file named (inputs.structure)");
+  out["structure"] = curves;
+}
+
+// A continuum output: its |a| histogram, its exact P_s (from the eps and D it records, or
+// the exact density it stores beside the histogram), its cost.
+//   Langevin (continuum amplitude): hist_edges, hist_density, exact_density on bin centres
+//     r; attrs model, eps, D, wall_seconds, steps_per_second.
+//   Swift-Hohenberg (continuum sh): r (bin centres), a_abs_pdf, ps_cubic on r; attrs
+//     eta_amplitude, wall_seconds, steps.
+void gather_continuum(const std::string& file, const std::string& source, json& out) {
+  const std::string kind =
+      source == "sh" ? "stochastic Swift-Hohenberg (pseudo-spectral)" : "Langevin amplitude equation";
+  const std::string label = fmt::format("{} ({})", source == "sh" ? "Swift-Hohenberg" : "Langevin", stem(file));
+  try {
+    H5Reader h(file);
+    std::vector<double> edges, dens;
+    if (h.exists("hist_edges") && h.exists("hist_density")) {
+      edges = h.real("hist_edges");
+      dens = h.real("hist_density");
+    } else if (h.exists("r") && (h.exists("a_abs_pdf") || h.exists("hist_density"))) {
+      // Bin centres only: uniform bins, edges halfway between centres.
+      const auto c = h.real("r");
+      dens = h.real(h.exists("a_abs_pdf") ? "a_abs_pdf" : "hist_density");
+      if (c.size() >= 2) {
+        const double dr = c[1] - c[0];
+        for (double x : c) edges.push_back(x - 0.5 * dr);
+        edges.push_back(c.back() + 0.5 * dr);
+      }
+    }
+    if (edges.empty() || edges.size() != dens.size() + 1) {
+      out["missing"]["ps"].push_back(
+          file + (edges.empty() ? ": no |a| histogram (hist_edges and hist_density, or r and a_abs_pdf)"
+                                : ": histogram edges and densities do not match"));
+    } else {
+      out["ps"]["histograms"].push_back(
+          {{"label", label}, {"source", source}, {"edges", edges}, {"density", dens}});
+    }
+    const auto eps = try_attr(h, {"eps"});
+    const auto model = try_attr_string(h, "model").value_or(source == "sh" ? "cubic" : "");
+    const auto D = try_attr(h, {"D", model == "quintic" ? "sigma" : "eta", "eta_amplitude"});
+    if (eps && D && (model == "cubic" || model == "quintic") && *D > 0) {
+      const auto m = stationary::model_from_name(model);
+      out["ps"]["curves"].push_back(ps_curve(
+          fmt::format("exact P_s, {} ({}): eps = {:.3g}, {} = {:.3g}", model, stem(file), *eps,
+                      noise_name(m), *D),
+          m, *eps, *D));
+    } else {
+      for (const char* ex : {"exact_density", "ps_cubic"})
+        if (h.exists("r") && h.exists(ex)) {
+          out["ps"]["curves"].push_back({{"label", fmt::format("exact P_s as {} records it", stem(file))},
+                                         {"r", h.real("r")}, {"p", h.real(ex)}});
+          break;
+        }
+    }
+    // A complex series a(t) (the SH solver's a_re, a_im): its maximum-likelihood (eps, D),
+    // after dropping the first 10% of the series as burn-in.
+    if (h.exists("a_re") && h.exists("a_im")) {
+      const auto all = load_samples({file, "a_re,a_im"});
+      const std::vector<double> r(all.begin() + static_cast<std::ptrdiff_t>(all.size() / 10), all.end());
+      try {
+        const auto models = models_from_option(out["fit_model"].get<std::string>());
+        const auto fits = fit_sample_models(r, models, file);
+        out["ps"]["mle"].push_back({{"input", file + ":a_re,a_im (last 90%)"}, {"result", to_json(fits)}});
+        for (const auto& f : fits.fits)
+          if (fits.preferred.empty() || fits.preferred == stationary::name(f.model))
+            out["ps"]["curves"].push_back(ps_curve(
+                fmt::format("exact P_s, {} MLE of {}: eps = {:.3g}, {} = {:.3g}",
+                            stationary::name(f.model), stem(file), f.eps, noise_name(f.model), f.D),
+                f.model, f.eps, f.D));
+      } catch (const InputError& e) {
+        out["missing"]["ps"].push_back(fmt::format("{}: maximum-likelihood fit of a(t): {}", file, e.what()));
+      }
+    }
+    const auto wall = try_attr(h, {"wall_seconds"});
+    auto steps = try_attr(h, {"steps"});
+    std::string unit = "steps";
+    if (!steps && wall) {
+      if (const auto rate = try_attr(h, {"steps_per_second"})) {
+        steps = *rate * *wall;
+        unit = "realisation-steps";
+      }
+    }
+    out["costs"].push_back({{"input", file},
+                            {"kind", kind},
+                            {"wall_seconds", wall ? json(*wall) : json(nullptr)},
+                            {"work", steps ? json(*steps) : json(nullptr)},
+                            {"work_unit", unit}});
+  } catch (const std::exception& e) {
+    out["missing"]["ps"].push_back(fmt::format("{}: {}", file, e.what()));
+  }
+}
+
+void gather_ps(const Scene& sc, json& out) {
+  out["ps"]["histograms"] = json::array();
+  out["ps"]["curves"] = json::array();
+  out["ps"]["mle"] = json::array();
+  out["fit_model"] = sc.str("fit.model");
+  const auto models = models_from_option(sc.str("fit.model"));
+  for (const auto& spec : sc.string_list("inputs.particle_samples")) {
+    try {
+      const auto r = load_samples(parse_sample_spec(spec));
+      const auto fits = fit_sample_models(r, models, spec);
+      // Histogram: Freedman-Diaconis-like bin count, clamped to [10, 80].
+      const double hi = *std::max_element(r.begin(), r.end());
+      const int nb = std::clamp(static_cast<int>(std::sqrt(double(r.size()))), 10, 80);
+      std::vector<double> edges(nb + 1), dens(nb, 0.0);
+      for (int i = 0; i <= nb; ++i) edges[i] = hi * 1.0001 * i / nb;
+      for (double x : r) dens[std::min(nb - 1, static_cast<int>(x / edges[nb] * nb))] += 1;
+      for (auto& v : dens) v /= double(r.size()) * (edges[1] - edges[0]);
+      out["ps"]["histograms"].push_back(
+          {{"label", "particles (" + spec + ")"}, {"source", "particles"}, {"edges", edges},
+           {"density", dens}});
+      out["ps"]["mle"].push_back({{"input", spec}, {"result", to_json(fits)}});
+      for (const auto& f : fits.fits)
+        out["ps"]["curves"].push_back(ps_curve(
+            fmt::format("exact P_s, {} MLE of particles: eps = {:.3g}, {} = {:.3g}",
+                        stationary::name(f.model), f.eps, noise_name(f.model), f.D),
+            f.model, f.eps, f.D));
+    } catch (const InputError& e) {
+      out["missing"]["ps"].push_back(fmt::format("{}: {}", spec, e.what()));
+    }
+  }
+  for (const auto& f : sc.string_list("inputs.sh")) gather_continuum(f, "sh", out);
+  for (const auto& f : sc.string_list("inputs.amplitude")) gather_continuum(f, "langevin", out);
+  if (sc.string_list("inputs.particle_samples").empty())
+    out["missing"]["ps"].push_back("no particle samples of A_c(t) named (inputs.particle_samples)");
+  if (sc.string_list("inputs.sh").empty())
+    out["missing"]["ps"].push_back("no Swift-Hohenberg output named (inputs.sh)");
+  if (sc.string_list("inputs.amplitude").empty())
+    out["missing"]["ps"].push_back("no Langevin amplitude output named (inputs.amplitude)");
+  // Without any curve fixed by an input, draw the paper's models (theory, not data).
+  if (out["ps"]["curves"].empty()) {
+    for (double e : sc.real_list("theory.eps")) {
+      out["ps"]["curves"].push_back(ps_curve(
+          fmt::format("theory: cubic, eps = {:.3g}, eta = {:.3g} (paper)", e, sc.real("paper.eta")),
+          stationary::Model::Cubic, e, sc.real("paper.eta")));
+      out["ps"]["curves"].push_back(ps_curve(
+          fmt::format("theory: quintic, eps = {:.3g}, sigma = {:.3g} (paper)", e,
+                      sc.real("paper.sigma")),
+          stationary::Model::Quintic, e, sc.real("paper.sigma")));
+    }
+    out["ps"]["theory_only"] = true;
+  }
+}
+
+}  // namespace
+
+json gather_report_data(const Scene& sc) {
+  json out;
+  out["title"] = sc.str("report.title");
+  out["missing"] = json::object();
+  out["costs"] = json::array();
+  out["drive"] = {{"A", sc.real("drive.A")}};
+  out["paper"] = {{"eta", sc.real("paper.eta")},         {"sigma", sc.real("paper.sigma")},
+                  {"sigma_lo", sc.real("paper.sigma_lo")}, {"sigma_hi", sc.real("paper.sigma_hi")},
+                  {"omega_c", sc.real("paper.omega_c")},   {"xi", sc.real("paper.xi")}};
+  // The paper's <A_c>(eps) curves (eqs. a_max and a_max5 via the exact mode).
+  const auto eps = linspace(-0.15, 0.15, 301);
+  out["paper_curves"] = {{"eps", eps},
+                         {"cubic", mode_curve(stationary::Model::Cubic, eps, sc.real("paper.eta"))},
+                         {"quintic_lo", mode_curve(stationary::Model::Quintic, eps, sc.real("paper.sigma_lo"))},
+                         {"quintic_hi", mode_curve(stationary::Model::Quintic, eps, sc.real("paper.sigma_hi"))}};
+  gather_sweeps(sc, out);
+  gather_structure(sc, out);
+  gather_ps(sc, out);
+  return out;
+}
+
+}  // namespace lf::fitting::report

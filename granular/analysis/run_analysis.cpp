@@ -1,0 +1,240 @@
+#include "granular/analysis/run_analysis.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "common/provenance.hpp"
+#include "common/scene.hpp"
+#include "granular/analysis/block_average.hpp"
+#include "granular/analysis/convection_intensity.hpp"
+#include "granular/scene_schema.hpp"
+
+namespace lf::granular::analysis {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double attr_or(const H5Reader& in, const std::string& obj, const std::string& name, double def) {
+  try {
+    return in.attr_real(obj, name);
+  } catch (const InputError&) {
+    return def;
+  }
+}
+
+void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r,
+                double A_omega) {
+  const auto shape = in.shape("/fields/vz");
+  const std::size_t nz = shape.at(0), nx = shape.at(1);
+  const double samples = in.attr_real("/fields", "samples");
+  const auto ci = convection_intensity(in.real("/fields/vz"), in.real("/fields/count"), nz, nx, samples,
+                                       opt.min_occupancy);
+  // errors: C of each block of observe.block_dt, regrouped into opt.blocks parts
+  const auto bvz = in.real("/fields/block_vz");
+  const auto bcnt = in.real("/fields/block_count");
+  const auto bs = in.real("/fields/block_samples");
+  const std::size_t nb = bs.size(), per = nz * nx;
+  const std::size_t B = std::min<std::size_t>(static_cast<std::size_t>(opt.blocks), nb);
+  for (std::size_t p = 0; p < B; ++p) {
+    std::vector<double> vz(per, 0.0), cnt(per, 0.0);
+    double s = 0;
+    for (std::size_t b = p * nb / B; b < (p + 1) * nb / B; ++b) {
+      s += bs[b];
+      for (std::size_t i = 0; i < per; ++i) {
+        vz[i] += bvz[b * per + i] * bcnt[b * per + i];
+        cnt[i] += bcnt[b * per + i];
+      }
+    }
+    for (std::size_t i = 0; i < per; ++i) vz[i] = cnt[i] > 0 ? vz[i] / cnt[i] : 0.0;
+    r.C_blocks.push_back(convection_intensity(vz, cnt, nz, nx, s, opt.min_occupancy).C);
+  }
+  const auto e = over_blocks(r.C_blocks);
+  j["C"] = ci.C;
+  j["C_err"] = e.error;
+  j["C_z"] = ci.row >= 0 ? in.real("/fields/z").at(static_cast<std::size_t>(ci.row)) : kNaN;
+  j["C_star"] = ci.C / A_omega;
+  j["C_star_err"] = e.error / A_omega;
+  j["field_samples"] = samples;
+}
+
+void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r) {
+  const auto shape = in.shape("/fields/window_vz");
+  const std::size_t nw = shape.at(0), nb = shape.at(1) * shape.at(2);
+  const double dt = in.attr_real("/fields", "window_duration");
+  j["windows"] = nw;
+  j["window_duration"] = dt;
+  if (nw < 8) {
+    j["tau_v"] = kNaN;
+    j["tau_v_err"] = kNaN;
+    j["tau_v_fit_window"] = {kNaN, kNaN};
+    return;
+  }
+  const auto vx = in.real("/fields/window_vx"), vz = in.real("/fields/window_vz");
+  const auto cnt = in.real("/fields/window_count"), ws = in.real("/fields/window_samples");
+  std::vector<double> occ(nb, 0.0);
+  double stot = 0;
+  for (double s : ws) stot += s;
+  for (std::size_t w = 0; w < nw; ++w)
+    for (std::size_t b = 0; b < nb; ++b) occ[b] += cnt[w * nb + b];
+  for (double& o : occ) o /= std::max(stot, 1.0);
+  CorrelationOptions co{opt.min_occupancy, opt.fit_hi, opt.fit_lo};
+  VelocityCorrelation vc(nw, nb, dt);
+  r.fv = vc.compute(vx, vz, cnt, occ, co);
+  // block errors of tau_v
+  std::vector<double> taus;
+  const std::size_t B = static_cast<std::size_t>(opt.blocks);
+  const std::size_t len = nw / std::max<std::size_t>(B, 1);
+  if (B >= 2 && len >= 8) {
+    VelocityCorrelation vb(len, nb, dt);
+    for (std::size_t p = 0; p < B; ++p) {
+      const std::size_t off = p * len * nb;
+      const auto sub = [&](const std::vector<double>& v) {
+        return std::span<const double>(v.data() + off, len * nb);
+      };
+      taus.push_back(vb.compute(sub(vx), sub(vz), sub(cnt), occ, co).fit.tau_v);
+    }
+  }
+  const auto e = over_blocks(taus);
+  j["tau_v"] = r.fv.fit.tau_v;
+  j["tau_v_err"] = std::isfinite(e.error) ? e.error : r.fv.fit.tau_v_err;
+  j["tau_v_fit_error"] = r.fv.fit.tau_v_err;
+  j["tau_v_fit_window"] = {r.fv.fit.window_lo, r.fv.fit.window_hi};
+  j["F_v_bins"] = r.fv.bins_used;
+}
+
+void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r, double omega) {
+  const auto shape = in.shape("/columns/n");
+  const std::size_t nt = shape.at(0), nx = shape.at(1);
+  const double dx = in.attr_real("/columns", "column_dx");
+  j["column_samples"] = nt;
+  if (nt < 2 || nx < 2) throw InputError(fmt::format("'{}': too few column samples ({}) to analyse",
+                                                     in.path().string(), nt));
+  const auto n = in.real("/columns/n");
+  const auto vz = in.real("/columns/vz");
+  r.t_columns = in.real("/columns/t");
+  double N = 0;
+  for (std::size_t x = 0; x < nx; ++x) N += n[x];
+  StructureFactor sf(nx, dx);
+  r.sk = sf.compute(n, 0, nt, N, opt.k_max);
+  std::vector<double> kc, sm;
+  const std::size_t B = static_cast<std::size_t>(opt.blocks);
+  if (B >= 2 && nt / B >= 2)
+    for (std::size_t p = 0; p < B; ++p) {
+      const auto s = sf.compute(n, p * nt / B, (p + 1) * nt / B, N, opt.k_max);
+      kc.push_back(s.k_c);
+      sm.push_back(s.S_m);
+    }
+  const auto ek = over_blocks(kc), es = over_blocks(sm);
+  j["k_c"] = r.sk.k_c;
+  j["k_c_err"] = ek.error;
+  j["lambda_c"] = 1.0 / r.sk.k_c;
+  j["S_m"] = r.sk.S_m;
+  j["S_m_err"] = es.error;
+  j["n_particles"] = N;
+  // critical amplitude at k_c
+  r.A_c = critical_amplitude(vz, nx, dx, 0, nt, r.sk.k_c, omega);
+  const auto ea = block_mean(r.A_c);
+  double s2 = 0;
+  for (double a : r.A_c) s2 += (a - ea.mean) * (a - ea.mean);
+  j["A_c_mean"] = ea.mean;
+  j["A_c_err"] = ea.error;
+  j["A_c_std"] = std::sqrt(s2 / static_cast<double>(r.A_c.size()));
+  r.A_hist = histogram(r.A_c, static_cast<std::size_t>(opt.hist_bins));
+}
+
+void lfo(const H5Reader& in, nlohmann::json& j, AnalysisResult& r, double omega, double transient) {
+  const auto t = in.real("/com/t");
+  const auto z = in.real("/com/z_cm_floor");
+  const double dt = in.attr_real("/com", "sample_dt");
+  std::size_t i0 = 0;
+  while (i0 < t.size() && t[i0] < transient) ++i0;
+  std::vector<double> zz(z.begin() + static_cast<std::ptrdiff_t>(i0), z.end());
+  const double f_max = omega > 0 ? omega / (4.0 * M_PI) : 0.5 / dt;
+  r.lfo = lfo_spectrum(zz, dt, f_max);
+  j["lfo_frequency"] = r.lfo.f_peak;
+  j["lfo_omega"] = 2.0 * M_PI * r.lfo.f_peak;
+  double m = 0;
+  for (double v : zz) m += v;
+  j["z_cm_mean"] = zz.empty() ? kNaN : m / static_cast<double>(zz.size());
+}
+}  // namespace
+
+AnalysisResult analyze_run(const std::filesystem::path& run_file, const AnalysisOptions& opt) {
+  H5Reader in(run_file);
+  AnalysisResult r;
+  if (!in.exists("/scene")) throw InputError(fmt::format("'{}' is not a granular run (no /scene)", run_file.string()));
+  r.scene_text = in.string("/scene");
+  const Scene scene = Scene::parse(granular_schema(), r.scene_text, run_file.string() + ":/scene");
+  const double omega = scene.real("drive.omega"), A = scene.real("drive.amplitude");
+  r.seed = static_cast<std::uint64_t>(scene.integer("run.seed"));
+  for (const char* g : {"/fields", "/columns", "/com"})
+    if (!in.exists(g))
+      throw InputError(fmt::format("'{}' has no {} group: run it with the standard observers on (observe.*)",
+                                   run_file.string(), g));
+  nlohmann::json j;
+  j["file"] = run_file.string();
+  j["omega"] = omega;
+  j["amplitude"] = A;
+  j["boundary"] = scene.str("box.x_boundary");
+  j["seed"] = r.seed;
+  j["t"] = attr_or(in, "/", "t", kNaN);
+  j["complete"] = attr_or(in, "/", "complete", kNaN);
+  const double transient = attr_or(in, "/fields", "transient", scene.real("observe.transient"));
+  j["transient"] = transient;
+  j["min_occupancy"] = opt.min_occupancy;
+  j["blocks"] = opt.blocks;
+  j["k_max"] = opt.k_max;
+  convection(in, opt, j, r, A * omega);
+  correlation(in, opt, j, r);
+  columns(in, opt, j, r, omega);
+  lfo(in, j, r, omega, transient);
+  r.summary = j;
+  return r;
+}
+
+std::filesystem::path analysis_path_for(const std::filesystem::path& run_file) {
+  auto p = run_file;
+  p.replace_extension(".analysis.h5");
+  return p;
+}
+
+void write_analysis(const AnalysisResult& r, const std::filesystem::path& out) {
+  H5Writer w(out);
+  const Scene scene = Scene::parse(granular_schema(), r.scene_text, "analysis");
+  write_provenance(w, Provenance::now(r.seed), &scene);
+  for (const auto& [k, v] : r.summary.items()) {
+    if (v.is_number()) w.attr("/", k, v.get<double>());
+    else if (v.is_string()) w.attr("/", k, v.get<std::string>());
+    else if (v.is_null()) w.attr("/", k, kNaN);
+  }
+  w.scale("k", r.sk.k, "1/d", "wave number k = 1/lambda = m / l_x");
+  w.dataset("S", r.sk.S, {"k"}, "1", "static structure factor S(k) of the column counts");
+  w.scale("tau", r.fv.tau, "sqrt(d/g)", "lag between short-time windows");
+  w.dataset("F_v", r.fv.F, {"tau"}, "1", "velocity self-correlation F_v(tau), F_v(0) = 1");
+  w.attr("/F_v", "fit_window_lo", r.fv.fit.window_lo);
+  w.attr("/F_v", "fit_window_hi", r.fv.fit.window_hi);
+  w.attr("/F_v", "fit_amplitude", r.fv.fit.amplitude);
+  w.attr("/F_v", "tau_v", r.fv.fit.tau_v);
+  w.scale("t", r.t_columns, "sqrt(d/g)", "column sample time");
+  w.dataset("A_c", r.A_c, {"t"}, "1", "critical amplitude A_c(t) = sqrt3 |w^(k_c, t)| / omega");
+  w.scale("hist_edges", r.A_hist.edges, "1", "edges of the A_c histogram bins");
+  std::vector<double> centres;
+  for (std::size_t i = 0; i + 1 < r.A_hist.edges.size(); ++i)
+    centres.push_back(0.5 * (r.A_hist.edges[i] + r.A_hist.edges[i + 1]));
+  w.scale("hist_centres", centres, "1", "centres of the A_c histogram bins");
+  w.dataset("hist_density", r.A_hist.density, {"hist_centres"}, "1",
+            "histogram of A_c(t), normalised to integrate to 1 (the particles' P_s)");
+  w.scale("f", r.lfo.f, "sqrt(g/d)/(2 pi)", "frequency (cycles per time unit)");
+  w.dataset("z_cm_power", r.lfo.power, {"f"}, "d^2 sqrt(d/g)", "power spectrum of z_cm(t) (Hann window)");
+  std::vector<double> bi(r.C_blocks.size());
+  for (std::size_t i = 0; i < bi.size(); ++i) bi[i] = static_cast<double>(i);
+  w.scale("block", bi, "1", "block index");
+  w.dataset("C_blocks", r.C_blocks, {"block"}, "sqrt(g d)", "C of each block (errors)");
+  w.commit();
+}
+
+}  // namespace lf::granular::analysis

@@ -1,0 +1,50 @@
+#pragma once
+// The paper's observables from one run file (what `leidenfrost granular analyze RUN.h5`
+// prints, and what a sweep puts in its summary): C and C* (eq. eq:convection_intensity),
+// F_v(tau) and tau_v, S(k), k_c and S_m, A_c(t) with its mean and histogram, and the
+// dominant frequency of z_cm(t). Errors by blocks: the run is cut into `blocks` equal
+// parts, each statistic is computed per part, error = s_B / sqrt(B); the error of
+// <A_c> comes from Flyvbjerg-Petersen blocking of A_c(t) (block_average.hpp).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "granular/analysis/critical_amplitude.hpp"
+#include "granular/analysis/low_frequency_oscillation.hpp"
+#include "granular/analysis/structure_factor.hpp"
+#include "granular/analysis/velocity_correlation.hpp"
+
+namespace lf::granular::analysis {
+
+struct AnalysisOptions {
+  double min_occupancy = 0.1;  // bins used by C and F_v: mean particles per sample >= this
+  double fit_hi = 0.5, fit_lo = 0.05;  // tau_v fit window on F_v
+  int blocks = 5;              // blocks for the errors of C, tau_v, k_c, S_m
+  int hist_bins = 40;          // histogram of A_c(t)
+  double k_max = 0.1;          // k_c searched in 0 < k <= k_max (0: all modes)
+};
+
+struct AnalysisResult {
+  nlohmann::json summary;  // the --json object
+  // arrays for RUN.analysis.h5
+  StructureFactorResult sk;
+  VelocityCorrelationResult fv;
+  std::vector<double> t_columns, A_c;
+  Histogram A_hist;
+  Spectrum lfo;
+  std::vector<double> C_blocks;
+  std::string scene_text;
+  std::uint64_t seed = 0;
+};
+
+// Throws InputError when the file is not a granular run or lacks the observers' groups.
+AnalysisResult analyze_run(const std::filesystem::path& run_file, const AnalysisOptions& opt = {});
+// RUN.analysis.h5 (atomic: *.partial + rename): datasets with dimension scales, and every
+// scalar of the summary as a root attribute.
+void write_analysis(const AnalysisResult& r, const std::filesystem::path& out);
+// RUN.h5 -> RUN.analysis.h5
+std::filesystem::path analysis_path_for(const std::filesystem::path& run_file);
+
+}  // namespace lf::granular::analysis

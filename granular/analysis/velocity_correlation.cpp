@@ -1,0 +1,106 @@
+#include "granular/analysis/velocity_correlation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <gsl/gsl_fit.h>
+
+#include "granular/analysis/fftw_plans.hpp"
+
+namespace lf::granular::analysis {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+int padded_length(std::size_t n) {
+  int L = 1;
+  while (static_cast<std::size_t>(L) < 2 * n) L *= 2;
+  return L;
+}
+}  // namespace
+
+struct VelocityCorrelation::Fft {
+  explicit Fft(int n) : f(n) {}
+  RealFft f;
+};
+
+VelocityCorrelation::VelocityCorrelation(std::size_t n_windows, std::size_t n_bins, double dt)
+    : nw_(n_windows), nb_(n_bins), dt_(dt), fft_(new Fft(padded_length(std::max<std::size_t>(n_windows, 1)))) {}
+
+VelocityCorrelation::~VelocityCorrelation() { delete fft_; }
+
+VelocityCorrelationResult VelocityCorrelation::compute(std::span<const double> vx, std::span<const double> vz,
+                                                       std::span<const double> count,
+                                                       std::span<const double> occupancy,
+                                                       const CorrelationOptions& opt) {
+  if (vx.size() != nw_ * nb_ || vz.size() != nw_ * nb_ || count.size() != nw_ * nb_ ||
+      occupancy.size() != nb_)
+    throw std::invalid_argument("VelocityCorrelation: array sizes do not match");
+  VelocityCorrelationResult r;
+  const std::size_t max_lag = nw_ / 2;
+  std::vector<double> acc(max_lag + 1, 0.0);
+  RealFft& f = fft_->f;
+  const int L = f.size();
+  for (std::size_t b = 0; b < nb_; ++b) {
+    if (!(occupancy[b] >= opt.min_occupancy)) continue;
+    ++r.bins_used;
+    for (const auto* v : {&vx, &vz}) {
+      // <v>_t over the windows where the bin held particles
+      double m = 0, n = 0;
+      for (std::size_t w = 0; w < nw_; ++w)
+        if (count[w * nb_ + b] > 0) {
+          m += (*v)[w * nb_ + b];
+          n += 1;
+        }
+      if (n == 0) continue;
+      m /= n;
+      double* in = f.real();
+      for (int i = 0; i < L; ++i) in[i] = 0.0;
+      for (std::size_t w = 0; w < nw_; ++w)
+        in[w] = count[w * nb_ + b] > 0 ? (*v)[w * nb_ + b] - m : 0.0;
+      f.forward();
+      fftw_complex* s = f.spectrum();
+      for (int k = 0; k <= L / 2; ++k) {
+        s[k][0] = s[k][0] * s[k][0] + s[k][1] * s[k][1];
+        s[k][1] = 0.0;
+      }
+      f.backward();  // in[m] = L * sum_t dv(t) dv(t + m)
+      for (std::size_t lag = 0; lag <= max_lag; ++lag) acc[lag] += in[lag] / L;
+    }
+  }
+  r.tau.resize(max_lag + 1);
+  r.F.resize(max_lag + 1);
+  for (std::size_t lag = 0; lag <= max_lag; ++lag) {
+    r.tau[lag] = static_cast<double>(lag) * dt_;
+    r.F[lag] = acc[lag] / static_cast<double>(nw_ - lag);
+  }
+  const double F0 = r.F.empty() ? 0.0 : r.F[0];
+  for (double& x : r.F) x = F0 > 0 ? x / F0 : kNaN;
+  r.fit = fit_exponential_tail(r.tau, r.F, opt.fit_hi, opt.fit_lo);
+  return r;
+}
+
+CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const double> F, double fit_hi,
+                                    double fit_lo) {
+  CorrelationFit fit{kNaN, kNaN, kNaN, kNaN, kNaN};
+  std::size_t lo = 1;
+  while (lo < F.size() && !(F[lo] < fit_hi)) ++lo;
+  std::size_t hi = lo;  // exclusive
+  while (hi < F.size() && F[hi] >= fit_lo && F[hi] > 0) ++hi;
+  if (lo >= F.size() || hi < lo + 3) return fit;
+  std::vector<double> x(tau.begin() + static_cast<std::ptrdiff_t>(lo), tau.begin() + static_cast<std::ptrdiff_t>(hi));
+  std::vector<double> y;
+  for (std::size_t i = lo; i < hi; ++i) y.push_back(std::log(F[i]));
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  if (!(c1 < 0)) return fit;
+  // gsl_fit_linear estimates the covariance from the scatter about the line.
+  fit.tau_v = -1.0 / c1;
+  fit.tau_v_err = std::sqrt(cov11) / (c1 * c1);
+  fit.amplitude = std::exp(c0);
+  fit.window_lo = x.front();
+  fit.window_hi = x.back();
+  return fit;
+}
+
+}  // namespace lf::granular::analysis

@@ -1,0 +1,62 @@
+#pragma once
+// Self-correlation of the fluctuating velocity field (Sec. sec:ConvectionTransient):
+//   F_v(tau) = c_F < delta v(x, t + tau) . delta v(x, t) >_{x, t},  F_v(0) = 1,
+//   delta v = v(x, t) - <v(x, t)>_t,
+// over the short-time (window-averaged) fields v = (v_x, v_z), arrays [window][bin].
+// Only bins whose mean occupancy is at least `min_occupancy` particles per sample over the
+// run are used (the bed, not the dilute gas; threshold as in convection_intensity); in a
+// window where such a bin is empty its delta v is taken as 0. The lag sum over t is done
+// by FFT (FFTW, zero-padded, planned once per object) and divided by the number of pairs
+// (n_w - m) at lag m.
+// tau_v: from F_v ~ exp(-tau / tau_v) on its long-time decay, a least-squares line through
+// ln F_v (GSL gsl_fit_linear) on the fit window [first lag >= 1 where F_v < fit_hi, last
+// lag before F_v first falls below fit_lo], both reported.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace lf::granular::analysis {
+
+struct CorrelationFit {
+  double tau_v = 0, tau_v_err = 0;  // NaN when the window holds fewer than 3 lags
+  double amplitude = 0;             // F_v ~ amplitude exp(-tau / tau_v) in the window
+  double window_lo = 0, window_hi = 0;  // fit window in time units
+};
+
+struct VelocityCorrelationResult {
+  std::vector<double> tau, F;  // lags m dt, m = 0 .. n_w / 2
+  CorrelationFit fit;
+  std::size_t bins_used = 0;
+};
+
+struct CorrelationOptions {
+  double min_occupancy = 0.1;
+  double fit_hi = 0.5, fit_lo = 0.05;
+};
+
+class VelocityCorrelation {
+ public:
+  // n_windows windows of n_bins bins each, window spacing dt (time units).
+  VelocityCorrelation(std::size_t n_windows, std::size_t n_bins, double dt);
+  ~VelocityCorrelation();
+  VelocityCorrelation(const VelocityCorrelation&) = delete;
+  VelocityCorrelation& operator=(const VelocityCorrelation&) = delete;
+
+  // occupancy[b]: mean particles per sample of bin b over the run (selects the bins);
+  // count[w][b]: particle-samples of bin b in window w (0: empty).
+  VelocityCorrelationResult compute(std::span<const double> vx, std::span<const double> vz,
+                                    std::span<const double> count, std::span<const double> occupancy,
+                                    const CorrelationOptions& opt = {});
+
+ private:
+  std::size_t nw_, nb_;
+  double dt_;
+  struct Fft;
+  Fft* fft_;
+};
+
+// The exponential fit alone (used on block correlations too).
+CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const double> F,
+                                    double fit_hi, double fit_lo);
+
+}  // namespace lf::granular::analysis

@@ -1,0 +1,617 @@
+#include "granular/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+#include "common/interrupt.hpp"
+#include "granular/roots.hpp"
+#include "granular/simulation_impl.hpp"
+
+namespace lf::granular {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+// ------------------------------------------------------------------------------------
+// configuration
+// ------------------------------------------------------------------------------------
+
+void Simulation::Impl::configure() {
+  const Scene& sc = scene;
+  const std::string origin = sc.origin();
+  auto bad = [&](const std::string& key, const std::string& why) {
+    return InputError(fmt::format("{}: {}: {}", origin, key, why));
+  };
+  const std::string xb = sc.str("box.x_boundary");
+  box.x_boundary = xb == "pbc" ? XBoundary::Periodic : xb == "dbc" ? XBoundary::Dissipative
+                                                                   : XBoundary::Elastic;
+  box.y_periodic = sc.str("box.y_boundary") == "pbc";
+  box.z_periodic = sc.str("box.z_boundary") == "pbc";
+  box.wall_restitution = sc.real("box.wall_restitution");
+  box.lx = sc.real("box.lx");
+  box.ly = sc.real("box.ly");
+  g = sc.real("gravity.g");
+  r_pair = sc.real("particles.restitution");
+  r_floor = sc.real("floor.restitution") < 0 ? r_pair : sc.real("floor.restitution");
+  r_wall = box.x_boundary == XBoundary::Dissipative ? box.wall_restitution : 1.0;
+  t_c = sc.real("particles.tc");
+  collapse_limit = sc.integer("run.collapse_events");
+  seed = static_cast<std::uint64_t>(sc.integer("run.seed"));
+
+  std::int64_t n = sc.integer("particles.n");
+  const double phi = sc.real("particles.packing_fraction");
+  const double dens = sc.real("particles.number_density");
+  if (box.z_periodic) {
+    if (g != 0.0) throw bad("gravity.g", "must be 0 with box.z_boundary = \"pbc\"");
+    if (n <= 0) throw bad("particles.n", "must be given (> 0) for a periodic box");
+    if (phi > 0 && dens > 0)
+      throw bad("particles.packing_fraction",
+                "give either particles.packing_fraction or particles.number_density, not both");
+    const double nd = phi > 0 ? 6.0 * phi / M_PI : dens;
+    if (nd > 0) {
+      const double L = std::cbrt(static_cast<double>(n) / nd);
+      box.lx = box.ly = box.lz = L;
+    } else {
+      box.lz = sc.real("box.lz");
+      if (box.lz <= 0)
+        throw bad("box.lz", "must be > 0 (or set particles.packing_fraction / number_density)");
+    }
+    drive_params.kind = DriveKind::None;
+  } else {
+    if (phi > 0 || dens > 0)
+      throw bad("particles.packing_fraction",
+                "only for box.z_boundary = \"pbc\"; the vibrated bed uses particles.layers or particles.n");
+    if (n <= 0) n = std::llround(sc.real("particles.layers") * box.lx * box.ly);
+    box.lz = kInf;
+    const std::string dk = sc.str("drive.kind");
+    drive_params.kind = dk == "sine" ? DriveKind::Sine : dk == "none" ? DriveKind::None
+                                                                      : DriveKind::BiParabolic;
+    drive_params.amplitude = sc.real("drive.amplitude");
+    drive_params.omega = sc.real("drive.omega");
+    if (drive_params.kind != DriveKind::None && drive_params.omega <= 0)
+      throw bad("drive.omega", "must be > 0 for a moving floor (or drive.kind = \"none\")");
+  }
+  if (n <= 0) throw bad("particles.n", "no spheres: N = 0");
+  if (n > 100000000) throw bad("particles.n", "at most 1e8 spheres");
+  drive = make_drive(drive_params);
+
+  const double L[3] = {box.lx, box.ly, box.lz};
+  const bool per[3] = {box.x_boundary == XBoundary::Periodic, box.y_periodic, box.z_periodic};
+  const char* key[3] = {"box.lx", "box.ly", "box.lz"};
+  const double cs = sc.real("cells.size");
+  for (int d = 0; d < 3; ++d) {
+    if (per[d] && L[d] < 3.0 * cs)
+      throw bad(key[d], fmt::format("a periodic length must be >= 3 cells.size = {} (is {})",
+                                    3.0 * cs, L[d]));
+    if (!per[d] && d < 2 && L[d] < 1.0) throw bad(key[d], "must be >= 1 (one diameter)");
+  }
+  grid.periodic = {per[0], per[1], per[2]};
+  for (int d = 0; d < 2; ++d) {
+    grid.n[d] = std::max(1, static_cast<int>(std::floor(L[d] / cs)));
+    grid.size[d] = L[d] / grid.n[d];
+    grid.lo[d] = 0.0;
+    grid.length[d] = L[d];
+  }
+  s.resize(static_cast<std::size_t>(n));
+  s.g = g;
+}
+
+void Simulation::Impl::schedule_all() {
+  const std::size_t n = s.size();
+  ev_kind.assign(n, EventKind::None);
+  ev_partner.assign(n, -1);
+  ev_count.assign(n, 0);
+  loc_time.assign(n, kInf);
+  loc_kind.assign(n, EventKind::None);
+  std::vector<double> times(n);
+  for (std::size_t k = 0; k < n; ++k) predict_local(static_cast<std::int32_t>(k));
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::int32_t>(k);
+    times[k] = predict(i, s.t[k], ev_kind[k], ev_partner[k], ev_count[k]);
+  }
+  queue.init(n, times.data());
+}
+
+// ------------------------------------------------------------------------------------
+// prediction
+// ------------------------------------------------------------------------------------
+
+// Floor, wall and recheck events depend on the sphere's trajectory only: computed once per
+// trajectory (after each collision of the sphere), reused across cell crossings.
+void Simulation::Impl::predict_local(std::int32_t i) {
+  double best = kInf;
+  EventKind kind = EventKind::None;
+  if (box.x_boundary != XBoundary::Periodic) {
+    const double v = s.vx[i];
+    double tau = kNever;
+    if (v > 0)
+      tau = entering_root(box.lx - 0.5 - s.x[i], -v, 0.0);
+    else if (v < 0)
+      tau = entering_root(s.x[i] - 0.5, v, 0.0);
+    if (s.t[i] + tau < best) best = s.t[i] + tau, kind = EventKind::WallX;
+  }
+  if (!box.y_periodic) {
+    const double v = s.vy[i];
+    double tau = kNever;
+    if (v > 0)
+      tau = entering_root(box.ly - 0.5 - s.y[i], -v, 0.0);
+    else if (v < 0)
+      tau = entering_root(s.y[i] - 0.5, v, 0.0);
+    if (s.t[i] + tau < best) best = s.t[i] + tau, kind = EventKind::WallY;
+  }
+  if (box.has_floor()) {
+    const FloorHit h = drive->next_contact(s.t[i], s.z[i], s.vz[i], g);
+    if (h.t < best) best = h.t, kind = h.recheck ? EventKind::Recheck : EventKind::Floor;
+  }
+  loc_time[i] = best;
+  loc_kind[i] = kind;
+}
+
+// Earliest event of sphere i, whose coordinates are at time tn (s.t[i] == tn).
+double Simulation::Impl::predict(std::int32_t i, double tn, EventKind& kind,
+                                 std::int32_t& partner, std::uint32_t& count) const {
+  double best = loc_time[i];
+  kind = loc_kind[i];
+  partner = -1;
+  count = 0;
+  const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
+  const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
+  const int ci[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
+
+  // cell crossings
+  {
+    const double pos[2] = {xi, yi};
+    const double vel[2] = {vxi, vyi};
+    for (int d = 0; d < 2; ++d) {
+      const double v = vel[d];
+      if (v > 0) {
+        const double hi = grid.face_hi(d, ci[d]);
+        if (hi != kInf) {
+          const double tau = std::max(0.0, (hi - pos[d]) / v);
+          if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d + 1;
+        }
+      } else if (v < 0) {
+        const double lo = grid.face_lo(d, ci[d]);
+        if (lo != -kInf) {
+          const double tau = std::max(0.0, (lo - pos[d]) / v);
+          if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d;
+        }
+      }
+    }
+    const double hi = grid.face_hi(2, ci[2]);
+    if (hi != kInf) {
+      const double tau = entering_root(hi - zi, -vzi, 0.5 * g);
+      if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 5;
+    }
+    const double lo = grid.face_lo(2, ci[2]);
+    if (lo != -kInf) {
+      const double tau = entering_root(zi - lo, vzi, -0.5 * g);
+      if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 4;
+    }
+  }
+
+  // pairs in the 27 cells around; ties broken by the smaller partner index, so the result
+  // does not depend on the order of the cell lists
+  const bool px = grid.periodic[0], py = grid.periodic[1], pz = grid.periodic[2];
+  const double Lx = grid.length[0], Ly = grid.length[1], Lz = box.lz;
+  const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
+  const double hg = 0.5 * g;
+  double best_pair = best;
+  std::int32_t best_j = -1;
+  // neighbour cell coordinates, wrapped where periodic (-1: outside a wall)
+  int nb[3][3];
+  for (int d = 0; d < 3; ++d)
+    for (int o = 0; o < 3; ++o) {
+      int c = ci[d] + o - 1;
+      if (c < 0 || c >= grid.n[d]) c = grid.periodic[d] ? (c + grid.n[d]) % grid.n[d] : -1;
+      nb[d][o] = c;
+    }
+  const double* __restrict X = s.x.data();
+  const double* __restrict Y = s.y.data();
+  const double* __restrict Z = s.z.data();
+  const double* __restrict VX = s.vx.data();
+  const double* __restrict VY = s.vy.data();
+  const double* __restrict VZ = s.vz.data();
+  const double* __restrict TT = s.t.data();
+  const std::int32_t* __restrict NEXT = grid.next.data();
+  for (int oz = 0; oz < 3; ++oz) {
+    const int iz = nb[2][oz];
+    if (iz < 0) continue;
+    for (int oy = 0; oy < 3; ++oy) {
+      const int iy = nb[1][oy];
+      if (iy < 0) continue;
+      const int row = (iz * grid.n[1] + iy) * grid.n[0];
+      for (int ox = 0; ox < 3; ++ox) {
+        const int ix = nb[0][ox];
+        if (ix < 0) continue;
+        for (std::int32_t j = grid.head[row + ix]; j >= 0; j = NEXT[j]) {
+          if (j == i) continue;
+          const double dt = tn - TT[j];
+          double rx = xi - (X[j] + VX[j] * dt);
+          double ry = yi - (Y[j] + VY[j] * dt);
+          double rz = zi - (Z[j] + dt * (VZ[j] - hg * dt));
+          if (px) rx = rx > hx ? rx - Lx : (rx < -hx ? rx + Lx : rx);
+          if (py) ry = ry > hy ? ry - Ly : (ry < -hy ? ry + Ly : ry);
+          if (pz) rz = rz > hz ? rz - Lz : (rz < -hz ? rz + Lz : rz);
+          const double wx = vxi - VX[j], wy = vyi - VY[j], wz = vzi - (VZ[j] - g * dt);
+          const double b = rx * wx + ry * wy + rz * wz;
+          if (b >= 0.0) continue;
+          const double tau =
+              pair_contact(b, rx * rx + ry * ry + rz * rz, wx * wx + wy * wy + wz * wz);
+          const double tp = tn + tau;
+          if (tp < best_pair || (tp == best_pair && best_j >= 0 && j < best_j)) {
+            best_pair = tp;
+            best_j = j;
+          }
+        }
+      }
+    }
+  }
+  if (best_j >= 0 && best_pair < best) {
+    best = best_pair;
+    kind = EventKind::Pair;
+    partner = best_j;
+    count = s.counter[best_j];
+  }
+  return best;
+}
+
+void Simulation::Impl::reschedule(std::int32_t i, double tn) {
+  const double te = predict(i, tn, ev_kind[i], ev_partner[i], ev_count[i]);
+  queue.update(i, te);
+}
+
+// ------------------------------------------------------------------------------------
+// processing
+// ------------------------------------------------------------------------------------
+
+double Simulation::Impl::restitution(std::int32_t i, std::int32_t j, double te, double r) const {
+  // TC model: elastic when either partner collided less than t_c ago
+  if (te - s.last_collision[i] < t_c) return 1.0;
+  if (j >= 0 && te - s.last_collision[j] < t_c) return 1.0;
+  return r;
+}
+
+void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
+  s.advance(i, te);
+  s.advance(j, te);
+  double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j], rz = s.z[i] - s.z[j];
+  if (grid.periodic[0]) rx -= grid.length[0] * std::round(rx / grid.length[0]);
+  if (grid.periodic[1]) ry -= grid.length[1] * std::round(ry / grid.length[1]);
+  if (grid.periodic[2]) rz -= box.lz * std::round(rz / box.lz);
+  const double inv = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
+  rx *= inv, ry *= inv, rz *= inv;
+  const double vn = (s.vx[i] - s.vx[j]) * rx + (s.vy[i] - s.vy[j]) * ry + (s.vz[i] - s.vz[j]) * rz;
+  if (vn < 0.0) {
+    const double r = restitution(i, j, te, r_pair);
+    const double f = 0.5 * (1.0 + r) * vn;
+    s.vx[i] -= f * rx, s.vy[i] -= f * ry, s.vz[i] -= f * rz;
+    s.vx[j] += f * rx, s.vy[j] += f * ry, s.vz[j] += f * rz;
+    dissipated += 0.25 * (1.0 - r * r) * vn * vn;
+  }
+  ++s.counter[i], ++s.counter[j];
+  s.last_collision[i] = s.last_collision[j] = te;
+  predict_local(i);
+  predict_local(j);
+  reschedule(i, te);
+  reschedule(j, te);
+}
+
+void Simulation::Impl::collide_floor(std::int32_t i, double te) {
+  s.advance(i, te);
+  const double uf = drive->vz(te);
+  const double w = s.vz[i] - uf;
+  if (w < 0.0) {
+    const double r = restitution(i, -1, te, r_floor);
+    const double vnew = uf - r * w;
+    floor_work += (vnew - s.vz[i]) * uf;  // impulse x floor velocity
+    dissipated += 0.5 * (1.0 - r * r) * w * w;
+    s.vz[i] = vnew;
+  }
+  ++s.counter[i];
+  s.last_collision[i] = te;
+  predict_local(i);
+  reschedule(i, te);
+}
+
+void Simulation::Impl::collide_wall(std::int32_t i, int dim, double te) {
+  s.advance(i, te);
+  double& v = dim == 0 ? s.vx[i] : s.vy[i];
+  const double pos = dim == 0 ? s.x[i] : s.y[i];
+  const double L = dim == 0 ? box.lx : box.ly;
+  const bool approaching = pos < 0.5 * L ? v < 0.0 : v > 0.0;
+  if (approaching) {
+    const double r = dim == 0 ? restitution(i, -1, te, r_wall) : 1.0;
+    dissipated += 0.5 * (1.0 - r * r) * v * v;
+    v = -r * v;
+  }
+  ++s.counter[i];
+  s.last_collision[i] = te;
+  predict_local(i);
+  reschedule(i, te);
+}
+
+void Simulation::Impl::cross_cell(std::int32_t i, double te) {
+  s.advance(i, te);
+  const int code = ev_partner[i];
+  const int d = code >> 1;
+  const bool up = code & 1;
+  int c[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
+  c[d] += up ? 1 : -1;
+  if (grid.periodic[d]) {
+    double* pos = d == 0 ? s.x.data() : d == 1 ? s.y.data() : s.z.data();
+    const double L = d == 2 ? box.lz : grid.length[d];
+    if (c[d] == grid.n[d]) c[d] = 0, pos[i] -= L;
+    if (c[d] < 0) c[d] = grid.n[d] - 1, pos[i] += L;
+  }
+  grid.remove(i);
+  grid.insert(i, c[0], c[1], c[2]);
+  reschedule(i, te);
+}
+
+void Simulation::Impl::process(std::int32_t i, double te) {
+  const EventKind kind = ev_kind[i];
+  const std::int32_t partner = kind == EventKind::Pair ? ev_partner[i] : -1;
+  if (kind == EventKind::Pair) {
+    const std::int32_t j = partner;
+    if (s.counter[j] != ev_count[i]) {  // the partner moved on: stale, predict again
+      ++counts.invalid;
+      s.advance(i, te);
+      reschedule(i, te);
+      return;
+    }
+    collide_pair(i, j, te);
+  } else if (kind == EventKind::Floor) {
+    collide_floor(i, te);
+  } else if (kind == EventKind::WallX) {
+    collide_wall(i, 0, te);
+  } else if (kind == EventKind::WallY) {
+    collide_wall(i, 1, te);
+  } else if (kind == EventKind::Cell) {
+    cross_cell(i, te);
+  } else if (kind == EventKind::Recheck) {
+    s.advance(i, te);
+    predict_local(i);
+    reschedule(i, te);
+  } else {
+    return;
+  }
+  ++counts.by_kind[static_cast<int>(kind)];
+  // inelastic collapse: events piling up at one instant (time advancing by a few ulps at
+  // most: a ball whose bounces are below round-off steps the clock one ulp per event)
+  if (te - last_event_t <= 8.0 * std::numeric_limits<double>::epsilon() * std::abs(te)) {
+    if (++same_time_run >= collapse_limit)
+      throw CollapseError(
+          fmt::format("inelastic collapse at t = {:.17g}: {} events in a row without time "
+                      "advancing (last: {} of sphere {}); use the TC model (particles.tc > 0) "
+                      "or a restitution closer to 1",
+                      te, same_time_run, event_kind_name(kind), i),
+          te, i);
+  } else {
+    same_time_run = 0;
+  }
+  last_event_t = te;
+  if (checking) {
+    check_sphere(i, te);
+    if (partner >= 0) check_sphere(partner, te);
+  }
+  if (!event_observers.empty()) {
+    const EventInfo info{kind, i, partner, te};
+    for (Observer* o : event_observers) o->on_event(info, s);
+  }
+}
+
+// ------------------------------------------------------------------------------------
+// sampling and the loop
+// ------------------------------------------------------------------------------------
+
+Sample Simulation::Impl::synchronise(double at) {
+  const std::size_t n = s.size();
+  sx.resize(n), sy.resize(n), sz.resize(n), svx.resize(n), svy.resize(n), svz.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    sx[k] = s.x_at(k, at);
+    sy[k] = s.y_at(k, at);
+    sz[k] = s.z_at(k, at);
+    svx[k] = s.vx[k];
+    svy[k] = s.vy[k];
+    svz[k] = s.vz_at(k, at);
+  }
+  Sample out;
+  out.t = at;
+  out.n = n;
+  out.x = sx, out.y = sy, out.z = sz, out.vx = svx, out.vy = svy, out.vz = svz;
+  out.floor_z = box.has_floor() ? drive->z(at) : 0.0;
+  out.floor_vz = box.has_floor() ? drive->vz(at) : 0.0;
+  out.box = &box;
+  out.drive = &drive_params;
+  out.g = g;
+  return out;
+}
+
+namespace {
+// Smallest k >= 1 with k * dt > t (the same comparison the loop uses).
+std::int64_t first_index_after(double t, double dt) {
+  auto k = static_cast<std::int64_t>(std::floor(t / dt));
+  if (k < 0) k = 0;
+  while (static_cast<double>(k) * dt > t && k > 0) --k;
+  while (static_cast<double>(k) * dt <= t) ++k;
+  return std::max<std::int64_t>(k, 1);
+}
+}  // namespace
+
+void Simulation::Impl::refresh_next_sample() {
+  next_sample = kInf;
+  for (const auto& sp : samplers) next_sample = std::min(next_sample, static_cast<double>(sp.k) * sp.dt);
+}
+
+void Simulation::Impl::start() {
+  started = true;
+  t_start = t;
+  for (auto& sp : samplers) sp.k = first_index_after(t, sp.dt);
+  refresh_next_sample();
+  check_k = first_index_after(t, check_interval);
+  next_check = checking ? static_cast<double>(check_k) * check_interval : kInf;
+  RunInfo info;
+  info.scene = &scene;
+  info.n_particles = s.size();
+  info.box = box;
+  info.drive = drive_params;
+  info.g = g;
+  info.t_start = t;
+  info.t_end = t_end_info;
+  info.seed = seed;
+  info.resumed = resumed;
+  const Sample s0 = synchronise(t);
+  for (Observer* o : observers) o->on_start(info, s0);
+}
+
+void Simulation::Impl::deliver_samples() {
+  const Sample smp = synchronise(t);
+  for (auto& sp : samplers) {
+    if (static_cast<double>(sp.k) * sp.dt == t) {
+      sp.obs->on_sample(smp);
+      ++sp.k;
+    }
+  }
+  refresh_next_sample();
+}
+
+Simulation::Stop Simulation::run_until(double t_end) {
+  Impl& m = *impl_;
+  if (!m.started) m.start();
+  if (t_end < m.t) t_end = m.t;
+  std::uint32_t polls = 0;
+  while (true) {
+    const std::int32_t i = m.queue.top();
+    const double te = m.queue.top_time();
+    const double aux = std::min(m.next_sample, m.next_check);
+    if (te <= t_end && te <= aux) {
+      m.process(i, te);
+      m.t = te;
+      if ((++polls & 255u) == 0 && interrupted()) return Stop::Interrupted;
+      continue;
+    }
+    if (aux <= t_end) {
+      m.t = aux;
+      if (m.next_check == aux) {
+        m.check_all(aux);
+        ++m.check_k;
+        m.next_check = static_cast<double>(m.check_k) * m.check_interval;
+      }
+      if (m.next_sample == aux) m.deliver_samples();
+      continue;
+    }
+    m.t = t_end;
+    return Stop::Reached;
+  }
+}
+
+// ------------------------------------------------------------------------------------
+// the public face
+// ------------------------------------------------------------------------------------
+
+Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {
+  impl_->configure();
+  impl_->rng.reseed(impl_->seed, 0);
+  impl_->initial_state();
+  impl_->schedule_all();
+  const EnergyBalance e = energy();
+  impl_->e_initial = e.kinetic + e.potential;
+  impl_->t_end_info = scene.real("run.duration");
+  if (scene.boolean("run.check")) set_checking(true, scene.real("run.check_interval"));
+}
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+void Simulation::attach(Observer& obs) {
+  Impl& m = *impl_;
+  if (m.started) throw std::logic_error("Simulation::attach: attach observers before running");
+  m.observers.push_back(&obs);
+  const double dt = obs.sample_interval();
+  if (dt > 0) m.samplers.push_back({&obs, dt, 1});
+  if (obs.wants_events()) m.event_observers.push_back(&obs);
+}
+
+void Simulation::set_end_time(double t_end) { impl_->t_end_info = t_end; }
+
+void Simulation::finish() {
+  Impl& m = *impl_;
+  if (!m.started) m.start();
+  const Sample smp = m.synchronise(m.t);
+  for (Observer* o : m.observers) o->on_finish(smp);
+}
+
+double Simulation::time() const { return impl_->t; }
+std::size_t Simulation::n_particles() const { return impl_->s.size(); }
+const State& Simulation::state() const { return impl_->s; }
+Sample Simulation::sample() { return impl_->synchronise(impl_->t); }
+const Box& Simulation::box() const { return impl_->box; }
+const DriveParams& Simulation::drive() const { return impl_->drive_params; }
+double Simulation::floor_z(double t) const { return impl_->box.has_floor() ? impl_->drive->z(t) : 0.0; }
+double Simulation::floor_vz(double t) const { return impl_->box.has_floor() ? impl_->drive->vz(t) : 0.0; }
+const EventCounts& Simulation::events() const { return impl_->counts; }
+std::uint64_t Simulation::seed() const { return impl_->seed; }
+
+EnergyBalance Simulation::energy() const {
+  const Impl& m = *impl_;
+  const State& s = m.s;
+  EnergyBalance e;
+  double ke = 0, pe = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const double vz = s.vz_at(k, m.t);
+    ke += s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + vz * vz;
+    pe += s.z_at(k, m.t);
+  }
+  e.kinetic = 0.5 * ke;
+  e.potential = m.g * pe;
+  e.initial = m.e_initial;
+  e.floor_work = m.floor_work;
+  e.dissipated = m.dissipated;
+  return e;
+}
+
+double Simulation::kinetic_temperature() const {
+  const Impl& m = *impl_;
+  const State& s = m.s;
+  const std::size_t n = s.size();
+  double mx = 0, my = 0, mz = 0, sq = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double vz = s.vz_at(k, m.t);
+    mx += s.vx[k], my += s.vy[k], mz += vz;
+    sq += s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + vz * vz;
+  }
+  const double dn = static_cast<double>(n);
+  mx /= dn, my /= dn, mz /= dn;
+  return (sq / dn - (mx * mx + my * my + mz * mz)) / 3.0;
+}
+
+void Simulation::set_checking(bool on, double check_interval) {
+  Impl& m = *impl_;
+  m.checking = on;
+  m.check_interval = check_interval > 0 ? check_interval : 1.0;
+  if (m.started) {
+    m.check_k = first_index_after(m.t, m.check_interval);
+    m.next_check = on ? static_cast<double>(m.check_k) * m.check_interval : kInf;
+  }
+}
+
+void Simulation::check() const { impl_->check_all(impl_->t); }
+
+std::size_t Simulation::memory_bytes() const {
+  const Impl& m = *impl_;
+  const std::size_t n = m.s.size();
+  std::size_t b = n * (8 * sizeof(double) + sizeof(std::uint32_t));  // State
+  b += m.grid.memory_bytes() + m.queue.memory_bytes();
+  b += n * (sizeof(EventKind) * 2 + sizeof(std::int32_t) + sizeof(std::uint32_t) + sizeof(double));
+  b += m.sx.capacity() * 6 * sizeof(double);
+  return b;
+}
+
+}  // namespace lf::granular

@@ -1,0 +1,136 @@
+#include "granular/sweep/sweep_plan.hpp"
+
+#include <bit>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+#include "common/rng.hpp"
+#include "granular/scene_schema.hpp"
+
+namespace lf::granular::sweep {
+
+namespace {
+SceneSchema build() {
+  SceneSchema s("sweep");
+  s.string("sweep.scene", "", "base granular scene file (relative paths: to the sweep file's directory)");
+  s.real_list("sweep.omega", {}, 0.0, 1e4, "sqrt(g/d)", "drive frequencies omega of the points");
+  s.string_list("sweep.boundaries", {}, {"pbc", "ebc", "dbc"},
+                "x boundaries of the points (empty: the base scene's box.x_boundary)");
+  s.integer("sweep.seeds", 1, 1, 100000, "independent seeds per (boundary, omega)");
+  s.integer("sweep.seed", 1, 0, 9223372036854775807LL, "base seed: each point's run.seed derives from it");
+  s.real("sweep.duration", 0.0, 0.0, 1e12, "sqrt(d/g)", "run.duration of every point (0: the scene's)");
+  s.string_list("sweep.set", {}, {}, "extra key=value settings applied to every point's scene");
+  s.string("sweep.out", "sweep", "output directory (relative: to the working directory)");
+  s.integer("sweep.workers", 0, 0, 4096, "simultaneous points on this machine (0: every core)");
+  s.real("analysis.min_occupancy", 0.1, 0.0, 1e6, "1",
+         "bins used by C and F_v: mean particles per bin and sample >= this");
+  s.integer("analysis.blocks", 5, 1, 1000, "blocks for the errors of C, tau_v, k_c, S_m");
+  s.real("analysis.fit_hi", 0.5, 1e-6, 1.0, "1", "tau_v fit window starts where F_v drops below this");
+  s.real("analysis.fit_lo", 0.05, 1e-6, 1.0, "1", "tau_v fit window ends before F_v drops below this");
+  s.real("analysis.k_max", 0.1, 0.0, 1e3, "1/d", "k_c is searched in 0 < k <= k_max (0: every mode)");
+  s.integer("analysis.hist_bins", 40, 1, 100000, "bins of the A_c histogram");
+  return s;
+}
+
+// A TOML float literal (33 -> "33.0"), exact to the last bit.
+std::string toml_real(double x) {
+  std::string s = fmt::format("{:.17g}", x);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) throw InputError(fmt::format("cannot read scene file '{}'", p.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+const SceneSchema& sweep_schema() {
+  static const SceneSchema s = build();
+  return s;
+}
+
+std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index) {
+  std::uint64_t h = base;
+  std::uint64_t x = Rng::splitmix64(h);
+  for (char c : boundary) {
+    h = x ^ static_cast<unsigned char>(c);
+    x = Rng::splitmix64(h);
+  }
+  h = x ^ std::bit_cast<std::uint64_t>(omega);
+  x = Rng::splitmix64(h);
+  h = x ^ static_cast<std::uint64_t>(seed_index);
+  x = Rng::splitmix64(h);
+  return x >> 1;  // run.seed is a non-negative int64
+}
+
+Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>& sets) {
+  if (!std::filesystem::exists(file)) throw InputError(fmt::format("no such sweep file '{}'", file.string()));
+  const Scene s = Scene::load(sweep_schema(), file, sets);
+  Plan p;
+  p.sweep_file = file;
+  const std::string sc = s.str("sweep.scene");
+  if (sc.empty()) throw InputError(fmt::format("{}: sweep.scene (the base granular scene file) is required", file.string()));
+  p.base_scene_file = std::filesystem::path(sc).is_absolute() ? std::filesystem::path(sc) : file.parent_path() / sc;
+  if (!std::filesystem::exists(p.base_scene_file))
+    throw InputError(fmt::format("{}: sweep.scene = '{}': no such file '{}'", file.string(), sc,
+                                 p.base_scene_file.string()));
+  p.base_scene_text = read_text(p.base_scene_file);
+  p.sets = s.string_list("sweep.set");
+  p.duration = s.real("sweep.duration");
+  p.out_dir = s.str("sweep.out");
+  p.workers = static_cast<int>(s.integer("sweep.workers"));
+  p.analysis.min_occupancy = s.real("analysis.min_occupancy");
+  p.analysis.blocks = static_cast<int>(s.integer("analysis.blocks"));
+  p.analysis.fit_hi = s.real("analysis.fit_hi");
+  p.analysis.fit_lo = s.real("analysis.fit_lo");
+  p.analysis.k_max = s.real("analysis.k_max");
+  p.analysis.hist_bins = static_cast<int>(s.integer("analysis.hist_bins"));
+  if (!(p.analysis.fit_lo < p.analysis.fit_hi))
+    throw InputError(fmt::format("{}: analysis.fit_lo must be below analysis.fit_hi", file.string()));
+  // validate the base scene with the sets once (names the bad key early)
+  const Scene base = Scene::parse(granular_schema(), p.base_scene_text, p.base_scene_file.string(), p.sets);
+  p.amplitude = base.real("drive.amplitude");
+  std::vector<std::string> bcs = s.string_list("sweep.boundaries");
+  if (bcs.empty()) bcs.push_back(base.str("box.x_boundary"));
+  const auto& omegas = s.real_list("sweep.omega");
+  if (omegas.empty()) throw InputError(fmt::format("{}: sweep.omega must list at least one frequency", file.string()));
+  const int nseeds = static_cast<int>(s.integer("sweep.seeds"));
+  const auto base_seed = static_cast<std::uint64_t>(s.integer("sweep.seed"));
+  for (const auto& b : bcs)
+    for (double w : omegas)
+      for (int k = 0; k < nseeds; ++k) {
+        Point pt;
+        pt.index = p.points.size();
+        pt.boundary = b;
+        pt.omega = w;
+        pt.seed_index = k;
+        pt.seed = point_seed(base_seed, b, w, k);
+        pt.name = fmt::format("{}_w{:.4f}_s{}", b, w, k);
+        p.points.push_back(pt);
+      }
+  for (std::size_t i = 0; i < p.points.size(); ++i)
+    for (std::size_t j = i + 1; j < p.points.size(); ++j)
+      if (p.points[i].name == p.points[j].name)
+        throw InputError(fmt::format("{}: point '{}' appears twice (repeated omega or boundary?)", file.string(),
+                                     p.points[i].name));
+  return p;
+}
+
+Scene Plan::scene_of(const Point& pt) const {
+  std::vector<std::string> all = sets;
+  all.push_back(fmt::format("box.x_boundary=\"{}\"", pt.boundary));
+  all.push_back("drive.omega=" + toml_real(pt.omega));
+  all.push_back(fmt::format("run.seed={}", pt.seed));
+  if (duration > 0) all.push_back("run.duration=" + toml_real(duration));
+  return Scene::parse(granular_schema(), base_scene_text, base_scene_file.string(), all);
+}
+
+}  // namespace lf::granular::sweep

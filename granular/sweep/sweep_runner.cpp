@@ -1,0 +1,209 @@
+#include "granular/sweep/sweep_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "common/interrupt.hpp"
+#include "granular/analysis/run_analysis.hpp"
+#include "granular/runner.hpp"
+#include "granular/sweep/summary.hpp"
+
+namespace lf::granular::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A run file that is complete and has reached the point's end time (a sweep started
+// again with a longer sweep.duration extends its finished points from their checkpoints).
+bool run_is_complete(const fs::path& run, double t_end) {
+  try {
+    H5Reader in(run);
+    return in.attr_real("/", "complete") == 1.0 && in.attr_real("/", "t") >= t_end - 1e-9;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::uint64_t total_events(const fs::path& run) {
+  H5Reader in(run);
+  std::uint64_t n = 0;
+  for (const char* k : {"pair", "wall_x", "wall_y", "floor", "cell", "recheck"}) {
+    const std::string p = std::string("/events/") + k;
+    if (in.exists(p)) n += static_cast<std::uint64_t>(in.integer(p).at(0));
+  }
+  return n;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return nlohmann::json::parse(ss.str());
+}
+
+void write_json_atomic(const fs::path& p, const nlohmann::json& j) {
+  const auto partial = p.string() + ".partial";
+  {
+    std::ofstream o(partial);
+    o << j.dump(2) << "\n";
+    if (!o) throw RunError(fmt::format("cannot write '{}'", partial));
+  }
+  fs::rename(partial, p);
+}
+
+}  // namespace
+
+nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, bool* resumed, bool* skipped) {
+  const fs::path dir = plan.out_dir / pt.name;
+  const fs::path run = dir / "RUN.h5", result = dir / "result.json";
+  if (skipped) *skipped = false;
+  if (resumed) *resumed = false;
+  if (interrupted) *interrupted = false;
+  Scene scene = plan.scene_of(pt);
+  const double t_end = scene.real("run.duration");
+  if (fs::exists(result)) {
+    auto row = read_json(result);
+    if (row.contains("t_end") && row["t_end"].is_number() && row["t_end"].get<double>() >= t_end - 1e-9) {
+      if (skipped) *skipped = true;
+      return row;
+    }
+    fs::remove(result);  // a shorter run than asked for now: extend it
+  }
+  fs::create_directories(dir);
+  RunOptions ro;
+  ro.out_dir = dir;
+  ro.quiet = true;
+  double wall = 0;
+  // wall time of earlier invocations (kept across resumes)
+  const fs::path wall_file = dir / "wall_seconds";
+  if (fs::exists(wall_file)) std::ifstream(wall_file) >> wall;
+  if (!run_is_complete(run, t_end)) {
+    RunResult res;
+    if (scene.real("observe.xyz_every") > 0 && !scene.given("observe.xyz_file"))
+      scene.set(fmt::format("observe.xyz_file=\"{}\"", (dir / "snapshots.xyz").string()));
+    if (fs::exists(run)) {
+      spdlog::info("sweep: {} resumes from its checkpoint", pt.name);
+      ro.duration = t_end;
+      res = resume_run(run, ro);
+      if (resumed) *resumed = true;
+    } else {
+      spdlog::info("sweep: {} starts (omega = {}, {}, seed {})", pt.name, pt.omega, pt.boundary, pt.seed);
+      res = run_scene(scene, ro);
+    }
+    wall += res.summary.value("wall_seconds", 0.0);
+    std::ofstream(wall_file) << fmt::format("{:.17g}\n", wall);
+    if (res.interrupted) {
+      if (interrupted) *interrupted = true;
+      return {};
+    }
+  }
+  const auto a = analysis::analyze_run(run, plan.analysis);
+  analysis::write_analysis(a, analysis::analysis_path_for(run));
+  const auto& s = a.summary;
+  nlohmann::json row = {{"omega", pt.omega},
+                        {"boundary", pt.boundary},
+                        {"seed", pt.seed},
+                        {"seed_index", pt.seed_index},
+                        {"name", pt.name},
+                        {"C_mean", s["C"]},
+                        {"C_err", s["C_err"]},
+                        {"C_star", s["C_star"]},
+                        {"C_star_err", s["C_star_err"]},
+                        {"tau_v", s["tau_v"]},
+                        {"tau_v_err", s["tau_v_err"]},
+                        {"k_c", s["k_c"]},
+                        {"k_c_err", s["k_c_err"]},
+                        {"S_m", s["S_m"]},
+                        {"S_m_err", s["S_m_err"]},
+                        {"A_c_mean", s["A_c_mean"]},
+                        {"A_c_err", s["A_c_err"]},
+                        {"A_c_std", s["A_c_std"]},
+                        {"lambda_c", s["lambda_c"]},
+                        {"lfo_frequency", s["lfo_frequency"]},
+                        {"t_end", s["t"]},
+                        {"wall_seconds", wall},
+                        {"events", total_events(run)}};
+  write_json_atomic(result, row);
+  return row;
+}
+
+SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
+  SweepOutcome out;
+  out.points = plan.points.size();
+  std::vector<const Point*> mine;
+  for (const auto& p : plan.points)
+    if (static_cast<int>(p.index % static_cast<std::size_t>(opt.ranks)) == opt.rank) mine.push_back(&p);
+  int workers = opt.workers > 0 ? opt.workers : plan.workers;
+  if (workers <= 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  workers = std::max(1, std::min<int>(workers, static_cast<int>(mine.size())));
+  fs::create_directories(plan.out_dir);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex m;
+  std::vector<std::string> failures;
+  auto work = [&] {
+    while (!stop.load() && !interrupted()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= mine.size()) return;
+      bool intr = false, res = false, skip = false;
+      try {
+        run_point(plan, *mine[i], &intr, &res, &skip);
+        std::lock_guard lock(m);
+        if (intr) {
+          out.interrupted = true;
+          stop = true;
+        } else if (skip) {
+          ++out.skipped_here;
+        } else {
+          ++out.run_here;
+          if (res) ++out.resumed_here;
+        }
+      } catch (const std::exception& e) {
+        std::lock_guard lock(m);
+        ++out.failed_here;
+        failures.push_back(fmt::format("{}: {}", mine[i]->name, e.what()));
+        spdlog::error("sweep: point {} failed: {}", mine[i]->name, e.what());
+      }
+    }
+  };
+  spdlog::info("sweep: rank {}/{} runs {} of {} points on {} workers", opt.rank, opt.ranks, mine.size(),
+               plan.points.size(), workers);
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (interrupted()) out.interrupted = true;
+  if (opt.barrier) opt.barrier();
+  if (opt.rank == 0) {
+    std::vector<nlohmann::json> rows;
+    std::size_t missing = 0;
+    for (const auto& p : plan.points) {
+      const fs::path r = plan.out_dir / p.name / "result.json";
+      if (fs::exists(r)) rows.push_back(read_json(r));
+      else ++missing;
+    }
+    out.summary = write_summary(rows, plan.amplitude, plan.out_dir);
+    out.summary["points"] = plan.points.size();
+    out.summary["finished"] = rows.size();
+    out.summary["missing"] = missing;
+  }
+  if (!failures.empty()) {
+    std::string msg = "sweep: some points failed:";
+    for (const auto& f : failures) msg += "\n  " + f;
+    throw RunError(msg);
+  }
+  return out;
+}
+
+}  // namespace lf::granular::sweep

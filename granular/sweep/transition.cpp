@@ -1,0 +1,64 @@
+#include "granular/sweep/transition.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <gsl/gsl_fit.h>
+
+namespace lf::granular::sweep {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+struct Line {
+  double c0 = 0, c1 = 0, sse = 0;
+};
+Line fit(std::span<const double> x, std::span<const double> y) {
+  Line l;
+  double cov00, cov01, cov11;
+  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &l.c0, &l.c1, &cov00, &cov01, &cov11, &l.sse);
+  return l;
+}
+double cross(const Line& a, const Line& b) {
+  return a.c1 == b.c1 ? kNaN : (b.c0 - a.c0) / (a.c1 - b.c1);
+}
+}  // namespace
+
+Transition estimate_transition(std::span<const double> omega, std::span<const double> C, double A) {
+  Transition t{kNaN, kNaN, kNaN, kNaN, kNaN};
+  const std::size_t n = std::min(omega.size(), C.size());
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double d0 = C[i] - A * omega[i], d1 = C[i + 1] - A * omega[i + 1];
+    if (std::isfinite(d0) && std::isfinite(d1) && d0 < 0 && d1 >= 0) {
+      t.omega_c = omega[i] + (omega[i + 1] - omega[i]) * (-d0) / (d1 - d0);
+      break;
+    }
+  }
+  if (n < 6) return t;
+  double best = std::numeric_limits<double>::infinity();
+  Line la, lb, lc;
+  for (std::size_t i = 2; i + 4 <= n; ++i)      // group 1: [0, i)
+    for (std::size_t j = i + 2; j + 2 <= n; ++j) {  // group 2: [i, j), group 3: [j, n)
+      const Line a = fit(omega.subspan(0, i), C.subspan(0, i));
+      const Line b = fit(omega.subspan(i, j - i), C.subspan(i, j - i));
+      const Line c = fit(omega.subspan(j, n - j), C.subspan(j, n - j));
+      const double s = a.sse + b.sse + c.sse;
+      if (s < best) {
+        best = s;
+        la = a;
+        lb = b;
+        lc = c;
+      }
+    }
+  // Only a real transition counts: a steep middle line between two flatter branches,
+  // crossing them in order inside the swept range (else no width is reported).
+  const double w1 = cross(la, lb), w2 = cross(lb, lc);
+  if (!(lb.c1 > la.c1 && lb.c1 > lc.c1 && w1 < w2 && w1 >= omega[0] && w2 <= omega[n - 1])) return t;
+  t.omega_1 = w1;
+  t.omega_2 = w2;
+  t.delta_omega = t.omega_2 - t.omega_1;
+  t.omega_c_lines = 0.5 * (t.omega_1 + t.omega_2);
+  return t;
+}
+
+}  // namespace lf::granular::sweep

@@ -1,0 +1,206 @@
+#!/usr/bin/python3
+"""Figures of the comparison report (leidenfrost compare).
+
+Usage: /usr/bin/python3 scripts/report_figures.py REPORT_DATA.json OUTDIR
+
+Reads the data `leidenfrost compare` gathered (every curve, fit and histogram is computed
+there, in C++; this script only draws) and writes one PNG per figure that has data into
+OUTDIR: C_omega, C_star, tau_v, S_k, k_c, S_m, A_c, P_s. Prints the names it wrote, one a
+line. Needs Debian's python3-matplotlib (and numpy); exits 3 with a message if missing.
+"""
+import json
+import os
+import sys
+
+try:
+    import numpy as np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:  # pragma: no cover - environment check
+    sys.stderr.write(
+        f"report_figures.py: {e}: install Debian's python3-matplotlib and python3-numpy "
+        "(scripts/install-deps.sh) and run with /usr/bin/python3\n")
+    sys.exit(3)
+
+plt.rcParams.update({"figure.figsize": (6.4, 4.2), "figure.dpi": 110, "font.size": 10,
+                     "axes.grid": True, "grid.alpha": 0.3, "legend.fontsize": 8})
+
+
+def arr(v):
+    return np.array([np.nan if x is None else x for x in v], dtype=float) if v is not None else None
+
+
+def col(s, name):
+    c = s.get("columns", {})
+    return arr(c[name]) if name in c else None
+
+
+def errorbar(ax, x, y, yerr, label, **kw):
+    if yerr is not None and np.any(np.isfinite(yerr)):
+        ax.errorbar(x, y, yerr=np.where(np.isfinite(yerr), yerr, 0), fmt="o", ms=4, capsize=2,
+                    label=label, **kw)
+    else:
+        ax.plot(x, y, "o", ms=4, label=label, **kw)
+
+
+def save(fig, outdir, name, written):
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, name + ".png"))
+    plt.close(fig)
+    written.append(name)
+
+
+def fig_convection(d, outdir, written):
+    sw = [s for s in d.get("sweeps", []) if "C_mean" in s.get("columns", {}) and "omega" in s["columns"]]
+    if sw:
+        fig, ax = plt.subplots()
+        wmin = min(np.nanmin(col(s, "omega")) for s in sw)
+        wmax = max(np.nanmax(col(s, "omega")) for s in sw)
+        w = np.linspace(wmin, wmax, 100)
+        ax.plot(w, d["drive"]["A"] * w, color="0.6", lw=4, alpha=0.6, label=r"$A\omega$")
+        for i, s in enumerate(sw):
+            c = f"C{i}"
+            errorbar(ax, col(s, "omega"), col(s, "C_mean"), col(s, "C_err"), s["label"], color=c)
+            if s.get("omega_c") is not None:
+                ax.axvline(s["omega_c"], color=c, ls="--", lw=1)
+        ax.set_xlabel(r"$\omega$")
+        ax.set_ylabel(r"$\langle C\rangle_t$")
+        ax.legend()
+        save(fig, outdir, "C_omega", written)
+    sw = [s for s in d.get("sweeps", []) if "C_star" in s.get("columns", {}) and "eps" in s["columns"]]
+    if sw:
+        fig, ax = plt.subplots()
+        for i, s in enumerate(sw):
+            errorbar(ax, col(s, "eps"), col(s, "C_star"), col(s, "C_star_err"), s["label"], color=f"C{i}")
+        ax.axvline(0, color="k", lw=0.8)
+        ax.set_xlabel(r"$\varepsilon$")
+        ax.set_ylabel(r"$C^* = \langle C\rangle_t / A\omega$")
+        ax.legend()
+        save(fig, outdir, "C_star", written)
+
+
+def fig_tau(d, outdir, written):
+    taus = [t for t in d.get("tau_fits", []) if t.get("eps")]
+    if not taus:
+        return
+    fig, ax = plt.subplots()
+    for i, t in enumerate(taus):
+        e = np.abs(arr(t["eps"]))
+        errorbar(ax, e, arr(t["y"]), arr(t["y_err"]), t["label"], color=f"C{i}")
+        if "curve_abs_eps" in t:
+            ax.plot(t["curve_abs_eps"], t["curve_y"], "--", color=f"C{i}",
+                    label=rf"fit: $\xi = {t['xi']:.3f} \pm {t['xi_err']:.3f}$")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$|\varepsilon|$ ($\varepsilon < 0$)")
+    ax.set_ylabel(r"$\omega\tau_v$" if taus[0]["y_name"] == "omega tau_v" else r"$\tau_v$")
+    ax.set_title(rf"paper: $\xi = {d['paper']['xi']}$", fontsize=9)
+    ax.legend()
+    save(fig, outdir, "tau_v", written)
+
+
+def fig_structure(d, outdir, written):
+    curves = d.get("structure", [])
+    if curves:
+        fig, ax = plt.subplots()
+        for c in curves:
+            ax.plot(arr(c["k"]), arr(c["S"]), label=c["label"])
+        ax.set_xlabel(r"$k = 1/\lambda$")
+        ax.set_ylabel(r"$S(k)$")
+        ax.legend()
+        save(fig, outdir, "S_k", written)
+    for name, ylabel in (("k_c", r"$k_c$"), ("S_m", r"$S_m = \max_k S(k)$")):
+        sw = [s for s in d.get("sweeps", []) if name in s.get("columns", {}) and "eps" in s["columns"]]
+        if not sw:
+            continue
+        fig, ax = plt.subplots()
+        for i, s in enumerate(sw):
+            errorbar(ax, col(s, "eps"), col(s, name), col(s, name + "_err"), s["label"], color=f"C{i}")
+        ax.axvline(0, color="k", lw=0.8)
+        ax.set_xlabel(r"$\varepsilon$")
+        ax.set_ylabel(ylabel)
+        ax.legend()
+        save(fig, outdir, name, written)
+
+
+def fig_amplitude(d, outdir, written):
+    fits = [f for f in d.get("amplitude_fits", []) if "x" in f]
+    fig, ax = plt.subplots()
+    in_eps = all(f["x_name"] == "eps" for f in fits)
+    if not fits:
+        ax.set_title("the paper's models only (no input data)", fontsize=9)
+    for i, f in enumerate(fits):
+        c = f"C{i}"
+        errorbar(ax, arr(f["x"]), arr(f["A"]), arr(f["A_err"]) if f["A_err"] else None, f["label"], color=c)
+        res = f["result"]
+        for model, ls, p, sym in (("cubic", ":", "eta", r"\eta"), ("quintic", "--", "sigma", r"\sigma")):
+            if model in f["curves"]:
+                ax.plot(f["curves"]["x"], f["curves"][model], ls, color=c,
+                        label=f"{model} fit: ${sym} = {res[model][p]:.2e}$")
+    if in_eps:
+        pc = d["paper_curves"]
+        ax.plot(pc["eps"], pc["cubic"], color="0.5", ls=":", lw=1,
+                label=rf"paper cubic $\eta = {d['paper']['eta']:.0e}$")
+        ax.fill_between(pc["eps"], pc["quintic_lo"], pc["quintic_hi"], color="0.5", alpha=0.2,
+                        label=rf"paper quintic $\sigma = {d['paper']['sigma_lo']:.0e}$..{d['paper']['sigma_hi']:.0e}")
+        ax.axvline(0, color="k", lw=0.8)
+        ax.set_xlabel(r"$\varepsilon$")
+    else:
+        ax.set_xlabel(r"$\omega$")
+    ax.set_ylabel(r"$\langle A_c\rangle_t$")
+    ax.legend()
+    save(fig, outdir, "A_c", written)
+
+
+def fig_ps(d, outdir, written):
+    ps = d.get("ps", {})
+    hists, curves = ps.get("histograms", []), ps.get("curves", [])
+    if not hists and not curves:
+        return
+    fig, ax = plt.subplots()
+    styles = {"particles": "C0", "sh": "C1", "langevin": "C2"}
+    for h in hists:
+        e, p = arr(h["edges"]), arr(h["density"])
+        ax.stairs(p, e, label=h["label"], color=styles.get(h["source"], "C3"), lw=1.5)
+    for i, c in enumerate(curves):
+        ax.plot(c["r"], c["p"], "--", lw=1, color=f"C{(i + 4) % 10}", label=c["label"])
+    # x range: where any histogram or curve is above 1e-3 of its peak (the tables span the
+    # whole numerical support, far into the tail).
+    xmax = 0.0
+    for h in hists:
+        e, p = arr(h["edges"]), arr(h["density"])
+        if np.any(p > 0):
+            xmax = max(xmax, e[1:][p > 1e-3 * np.nanmax(p)].max())
+    for c in curves:
+        r, p = arr(c["r"]), arr(c["p"])
+        if np.any(p > 0):
+            xmax = max(xmax, r[p > 1e-3 * np.nanmax(p)].max())
+    if xmax > 0:
+        ax.set_xlim(0, 1.05 * xmax)
+    ax.set_xlabel(r"$|a|$")
+    ax.set_ylabel(r"$P_s(|a|)$")
+    if ps.get("theory_only"):
+        ax.set_title("exact P_s at the paper's parameters (no input data)", fontsize=9)
+    ax.legend()
+    save(fig, outdir, "P_s", written)
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.stderr.write(__doc__)
+        return 2
+    with open(sys.argv[1]) as f:
+        d = json.load(f)
+    outdir = sys.argv[2]
+    os.makedirs(outdir, exist_ok=True)
+    written = []
+    for fn in (fig_convection, fig_tau, fig_structure, fig_amplitude, fig_ps):
+        fn(d, outdir, written)
+    print("\n".join(written))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

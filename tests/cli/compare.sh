@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# leidenfrost compare: from inputs made here (a synthetic sweep summary with a pitchfork-like
+# <C>(omega), tau_v ~ |eps|^-0.6 / omega and <A_c> from the exact quintic mode with known
+# sigma and omega_c; a Langevin-style HDF5 with hist_edges/hist_density of the exact P_s;
+# a Swift-Hohenberg-style file with bin centres only; S(k) curves; samples of |a|), the
+# report is one self-contained page with every figure, the fits recover the truth, absent
+# inputs are named on the page, and a Python without matplotlib is a clear error.
+set -euo pipefail
+LF="$1"; SRC="$2"
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+PY=/usr/bin/python3
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+$PY - "$T" <<'PYEOF'
+import sys, numpy as np, h5py
+T = sys.argv[1]
+rng = np.random.default_rng(5)
+sigma, wc, A = 8e-4, 33.4, 0.1
+def qmode(eps, D):                       # root form of paper eq. a_max5: u^3 - eps u - D/2 = 0
+    u = max(x.real for x in np.roots([1, 0, -eps, -D / 2]) if abs(x.imag) < 1e-12 and x.real > 0)
+    return np.sqrt(u)
+rows = []
+for b, shift in (("ebc", 0.0), ("pbc", 0.05)):
+    for w in np.linspace(30, 38, 17):
+        e = (w - wc) / wc
+        C = A * w * (0.5 + 1.5 / (1 + np.exp(-(w - wc) / 0.15)))        # pitchfork-like step through A w
+        tau = 0.8 * abs(e) ** -0.6 / w if e < 0 else float("nan")
+        a = qmode(e, sigma)
+        rows.append((w, e, b, 1, C * (1 + 0.01 * rng.standard_normal()), 0.01 * C,
+                     tau * (1 + 0.02 * rng.standard_normal()), 0.02 * tau,
+                     0.02 + shift * 0.0, 0.001, 5 + 20 * max(e, 0), 0.5,
+                     a * (1 + 0.02 * rng.standard_normal()), 0.02 * a, 12.5, 1e6))
+with open(f"{T}/summary.csv", "w") as f:
+    f.write("omega,eps,boundary,seed,C_mean,C_err,tau_v,tau_v_err,k_c,k_c_err,S_m,S_m_err,"
+            "A_c_mean,A_c_err,wall_seconds,events\n")
+    for r in rows:
+        f.write(",".join(str(x) for x in r) + "\n")
+# exact P_s on a grid, for histograms and samples (independent of the C++ library)
+def ps(eps, D, m, r):
+    lp = np.log(np.maximum(r, 1e-300)) + (2 / D) * (eps * r**2 / 2 - r**(2*m+2) / (2*m+2))
+    p = np.exp(lp - lp.max()); return p / np.trapz(p, r)
+r = np.linspace(0, 1.0, 100001)
+p = ps(0.02, 1e-3, 2, r); c = np.cumsum(p); c /= c[-1]
+edges = np.linspace(0, 0.6, 61)
+dens = np.diff(np.interp(edges, r, c)) / np.diff(edges)
+with h5py.File(f"{T}/amplitude.h5", "w") as h:
+    h["hist_edges"] = edges; h["hist_density"] = dens
+    h.attrs["model"] = "quintic"; h.attrs["eps"] = 0.02; h.attrs["D"] = 1e-3
+    h.attrs["wall_seconds"] = 3.5; h.attrs["steps_per_second"] = 5e7
+pc = ps(0.02, 1e-3, 1, r); cc = np.cumsum(pc); cc /= cc[-1]
+centres = 0.5 * (edges[1:] + edges[:-1])
+with h5py.File(f"{T}/sh.h5", "w") as h:
+    h["r"] = centres; h["a_abs_pdf"] = np.diff(np.interp(edges, r, cc)) / np.diff(edges)
+    h.attrs["wall_seconds"] = 9.0; h.attrs["steps"] = 20000
+    ra = np.interp(rng.random(3000), cc, r); ph = rng.uniform(-np.pi, np.pi, ra.size)
+    h["a_re"] = ra * np.cos(ph); h["a_im"] = ra * np.sin(ph)          # a(t), exact cubic samples
+with h5py.File(f"{T}/run_analysis.h5", "w") as h:
+    k = np.linspace(0.005, 0.2, 60)
+    h["k"] = k; h["S_k"] = 1 + 4 * np.exp(-((k - 0.02) / 0.005) ** 2); h.attrs["eps"] = -0.02
+np.savetxt(f"{T}/samples.csv", np.interp(rng.random(3000), c, r), header="A_c", comments="")
+PYEOF
+
+cat > "$T/report.toml" <<EOF2
+[report]
+title = "test report"
+[inputs]
+sweeps = ["$T/summary.csv"]
+structure = ["$T/run_analysis.h5"]
+particle_samples = ["$T/samples.csv"]
+amplitude = ["$T/amplitude.h5"]
+sh = ["$T/sh.h5", "$T/absent_sh.h5"]
+[fit]
+model = "both"
+bootstrap = 50
+EOF2
+
+"$LF" compare "$T/report.toml" --out "$T/out" --json > "$T/summary.json" || fail "compare exited $?"
+H="$T/out/report.html"
+test -s "$H" || fail "no report.html"
+for f in C_omega C_star tau_v S_k k_c S_m A_c P_s; do
+  grep -q "alt=\"$f\" src=\"data:image/png;base64," "$H" || fail "figure $f not embedded"
+done
+# self-contained: nothing fetched from elsewhere
+! grep -Eiq '(src|href)="(https?:|//|file:)|<link|<script' "$H" || fail "external reference in the page"
+grep -q "absent_sh.h5" "$H" || fail "the missing SH file is not named on the page"
+$PY - "$T/out/report_data.json" <<'PYEOF' || fail "report data"
+import json, sys
+d = json.load(open(sys.argv[1]))
+fits = {f["label"]: f for f in d["amplitude_fits"]}
+assert len(fits) == 2, fits.keys()                              # one fit per boundary
+for lab, f in fits.items():
+    q = f["result"]["quintic"]
+    assert f["result"]["preferred"] == "quintic", (lab, f["result"])
+    assert abs(q["sigma"] - 8e-4) < min(3 * q["sigma_err"], 0.05 * 8e-4), (lab, q)
+for t in d["tau_fits"]:
+    assert abs(t["xi"] - 0.6) < max(3 * t["xi_err"], 0.03), t
+for s in d["sweeps"]:
+    assert abs(s["omega_c"] - 33.4) < 1e-9, s["omega_c"]
+sh = [m for m in d["ps"]["mle"] if "a_re,a_im" in m["input"]][0]["result"]
+assert sh["preferred"] == "cubic", sh
+c = sh["cubic"]
+assert abs(c["eps"] - 0.02) < 3 * c["eps_err"] and abs(c["eta"] - 1e-3) < 3 * c["eta_err"], c
+mle = d["ps"]["mle"][0]["result"]["quintic"]
+assert abs(mle["eps"] - 0.02) < 3 * mle["eps_err"] and abs(mle["sigma"] - 1e-3) < 3 * mle["sigma_err"], mle
+srcs = sorted(h["source"] for h in d["ps"]["histograms"])
+assert srcs == ["langevin", "particles", "sh"], srcs
+kinds = [c["kind"] for c in d["costs"]]
+assert len(kinds) == 3, kinds                                    # the absent SH file has no cost row
+assert d["costs"][0]["wall_seconds"] == 12.5 * 34 and d["costs"][0]["work"] == 34e6, d["costs"][0]
+PYEOF
+
+# No inputs: every section says so; the demo path works.
+"$LF" compare --demo --out "$T/demo" > /dev/null || fail "demo exited $?"
+grep -q "No input: no sweep summary with a C_mean column" "$T/demo/report.html" || fail "demo: no missing note"
+grep -q 'alt="P_s"' "$T/demo/report.html" || fail "demo: no theory P_s figure"
+
+# A Python without matplotlib: exit 1, a message naming matplotlib, no page.
+set +e
+"$LF" compare "$T/report.toml" --set report.python=/nonexistent/python3 --out "$T/nompl" 2> "$T/err"
+rc=$?
+set -e
+[[ $rc -eq 1 ]] || fail "missing matplotlib: exit $rc"
+grep -q matplotlib "$T/err" || fail "missing matplotlib: message"
+[[ ! -e "$T/nompl/report.html" ]] || fail "missing matplotlib: a page was written"
+
+# Bad report file: exit 2.
+printf '[inputs]\nsweep = ["x"]\n' > "$T/bad.toml"
+set +e; "$LF" compare "$T/bad.toml" --out "$T/bad" 2> /dev/null; rc=$?; set -e
+[[ $rc -eq 2 ]] || fail "unknown key: exit $rc"
+echo "compare.sh: ok"

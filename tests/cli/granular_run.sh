@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# `leidenfrost granular run`: bad input exits 2 with no file; a run writes RUN.h5 and a JSON
+# summary; --resume after a stop, and after SIGINT, continues bit-identically.
+# usage: bash granular_run.sh PATH/TO/leidenfrost SOURCE_DIR
+set -euo pipefail
+LF=$1
+SRC=$2
+PY=/usr/bin/python3
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+SCENE=$SRC/configs/granular/narrow_ebc.toml
+SMALL=(--set box.lx=10.0 --set particles.layers=6.0 --quiet)
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# 1. bad input: exit 2, nothing written
+set +e
+"$LF" granular run "$SCENE" --set drive.omegaa=35 --out "$W/bad" 2> "$W/err"; rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "unknown key: exit $rc, expected 2"
+grep -q "drive.omega" "$W/err" || fail "the message should name the nearest key"
+[[ ! -e "$W/bad/RUN.h5" && ! -e "$W/bad/RUN.h5.partial" ]] || fail "bad input left a file"
+set +e
+"$LF" granular run "$SCENE" --set drive.omega=-1 --out "$W/bad" 2> /dev/null; rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "out-of-range value: exit $rc, expected 2"
+
+# 2. a run with its JSON summary
+"$LF" granular run "$SCENE" "${SMALL[@]}" --duration 4 --out "$W/whole" --json > "$W/whole.json"
+[[ -f "$W/whole/RUN.h5" ]] || fail "no RUN.h5"
+$PY - "$W/whole.json" "$W/whole/RUN.h5" <<'PYEOF'
+import json, sys, h5py
+j = json.load(open(sys.argv[1]))
+for k in ["n_particles", "duration", "events", "collisions_per_particle_per_time",
+          "kinetic_temperature", "events_per_second", "wall_seconds"]:
+    assert k in j, k
+assert j["n_particles"] == 300, j["n_particles"]
+assert abs(j["duration"] - 4.0) < 1e-12
+ev = j["events"]
+assert ev["total"] == sum(ev[k] for k in ["pair", "wall_x", "wall_y", "floor", "cell", "recheck"])
+assert ev["pair"] > 0 and ev["floor"] > 0
+g = 2 * ev["pair"] / (j["n_particles"] * j["duration"])
+assert abs(j["collisions_per_particle_per_time"] - g) < 1e-9 * g
+f = h5py.File(sys.argv[2], "r")
+assert f.attrs["complete"] == 1
+assert "scene" in f and "checkpoint" in f and "final" in f and "energy" in f
+assert f["final/x"].shape == (300,)
+assert int(f["events/pair"][()]) == ev["pair"]
+PYEOF
+
+# 3. stop at t = 1.5, resume to 4: identical to the whole run
+"$LF" granular run "$SCENE" "${SMALL[@]}" --duration 1.5 --out "$W/part"
+"$LF" granular run --resume "$W/part/RUN.h5" --duration 4 --quiet
+compare() {
+  $PY - "$1" "$2" <<'PYEOF'
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+assert a.attrs["complete"] == 1 and b.attrs["complete"] == 1
+for k in ["x", "y", "z", "vx", "vy", "vz"]:
+    assert np.array_equal(a["final/" + k][()], b["final/" + k][()]), "final/" + k
+for k in ["x", "vz", "t", "counter", "event_time"]:
+    assert np.array_equal(a["checkpoint/" + k][()], b["checkpoint/" + k][()]), "checkpoint/" + k
+for k in ["pair", "floor", "cell"]:
+    assert a["events/" + k][()] == b["events/" + k][()], k
+assert np.array_equal(a["energy/kinetic"][()], b["energy/kinetic"][()]), "energy series"
+PYEOF
+}
+compare "$W/whole/RUN.h5" "$W/part/RUN.h5" || fail "resumed run differs from the uninterrupted one"
+
+# 4. SIGINT: exit 1 with a checkpoint, resume, identical to an uninterrupted run
+BIG=(--quiet --set run.checkpoint_every=5.0)  # the full narrow scene: 3000 spheres
+"$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sig" &
+pid=$!
+sleep 1.0
+kill -INT $pid 2>/dev/null || true
+set +e
+wait $pid; rc=$?
+set -e
+if [[ $rc -eq 0 ]]; then
+  echo "note: the run finished before SIGINT; interrupt not exercised" >&2
+else
+  [[ $rc -eq 1 ]] || fail "SIGINT: exit $rc, expected 1"
+  $PY -c "import h5py,sys; f=h5py.File('$W/sig/RUN.h5','r'); assert f.attrs['complete']==0; assert 0 < f.attrs['t'] < 40" \
+    || fail "no checkpoint after SIGINT"
+  "$LF" granular run --resume "$W/sig/RUN.h5" --quiet
+fi
+"$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sigwhole"
+compare "$W/sigwhole/RUN.h5" "$W/sig/RUN.h5" || fail "run resumed after SIGINT differs"
+echo "granular_run: ok"

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# granular sweep on the tiny sweep (configs/sweeps/tiny.toml): the summary has exactly the
+# documented columns and one row per point; a second start skips every finished point;
+# a sweep stopped early (shorter duration) and extended from its checkpoints gives the
+# same summary as one run straight through (bit-identical trajectories and observables).
+set -eu
+bin=$1
+src=$2
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/full" --json --workers 2 >"$d/full.json" 2>/dev/null
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/full" --json >"$d/again.json" 2>/dev/null
+# stopped at t = 6, then extended to the sweep's 15
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/part" --set sweep.duration=6.0 --json >/dev/null 2>&1
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/part" --json >"$d/ext.json" 2>/dev/null
+/usr/bin/python3 - "$d" <<'PY'
+import json, sys, csv
+d = sys.argv[1]
+cols = "omega,eps,boundary,seed,C_mean,C_err,C_star,C_star_err,tau_v,tau_v_err,k_c,k_c_err,S_m,S_m_err,A_c_mean,A_c_err,wall_seconds,events".split(",")
+lines = [l for l in open(f"{d}/full/summary.csv") if not l.startswith("#")]
+rows = list(csv.DictReader(lines))
+assert list(rows[0].keys()) == cols, list(rows[0].keys())
+assert [float(r["omega"]) for r in rows] == [30.0, 40.0], rows
+assert all(r["boundary"] == "ebc" and int(r["events"]) > 0 for r in rows)
+for r in rows:
+    assert abs(float(r["C_star"]) - float(r["C_mean"]) / (0.1 * float(r["omega"]))) < 1e-8 * float(r["C_star"])
+a = json.load(open(f"{d}/again.json"))
+assert a["run_here"] == 0 and a["skipped_here"] == 2, a
+e = json.load(open(f"{d}/ext.json"))
+assert e["resumed_here"] == 2, e
+ext = list(csv.DictReader([l for l in open(f"{d}/part/summary.csv") if not l.startswith("#")]))
+for r, s in zip(rows, ext):
+    for k in cols:
+        if k != "wall_seconds":
+            assert r[k] == s[k], (k, r[k], s[k])
+import h5py
+with h5py.File(f"{d}/full/summary.h5", "r") as f:
+    for k in cols: assert k in f, k
+    assert list(f["omega"][...]) == [30.0, 40.0]
+print("granular sweep: 2 points, skip and extend-from-checkpoint reproduce the summary")
+PY
+exit 0

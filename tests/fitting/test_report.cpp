@@ -1,0 +1,139 @@
+// The report pieces: base64 against RFC 4648 vectors, the power-law fit on exact data, the
+// report data gathered from inputs this test writes (sweep CSV, Langevin-style HDF5), and
+// the whole page from build_report.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+#include "common/h5.hpp"
+#include "continuum/stationary/stationary.hpp"
+#include "fitting/power_law.hpp"
+#include "fitting/report/html.hpp"
+#include "fitting/report/report.hpp"
+#include "fitting/report/report_data.hpp"
+#include "fitting/report/scene_schema.hpp"
+
+using namespace lf;
+using namespace lf::fitting;
+using namespace lf::fitting::report;
+namespace fs = std::filesystem;
+
+TEST(Report, Base64MatchesRfc4648) {
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64(std::string("\xff\x00\x10", 3)), "/wAQ");
+  EXPECT_EQ(html_escape("<a & \"b\">"), "&lt;a &amp; &quot;b&quot;&gt;");
+}
+
+TEST(Report, PowerLawOnExactData) {
+  std::vector<double> e, y;
+  for (double x : {-0.3, -0.2, -0.1, -0.05, -0.02}) e.push_back(x), y.push_back(0.8 * std::pow(-x, -0.59));
+  const auto p = fit_power_law(e, y, {});
+  EXPECT_NEAR(p.xi, 0.59, 1e-12);
+  EXPECT_NEAR(p.c, 0.8, 1e-12);
+  EXPECT_THROW(fit_power_law({-0.1, 0.0}, {1.0, 2.0}, {}), InputError);
+}
+
+namespace {
+
+struct Inputs {
+  fs::path dir, sweep, amp;
+};
+
+Inputs write_inputs() {
+  Inputs in;
+  in.dir = fs::temp_directory_path() / ("lf_report_" + std::to_string(::getpid()));
+  fs::create_directories(in.dir);
+  in.sweep = in.dir / "summary.csv";
+  {
+    std::ofstream f(in.sweep);
+    f.precision(17);
+    f << "# synthetic sweep: quintic <A_c> with sigma = 8e-4, omega_c = 33.4, no noise\n";
+    f << "omega,eps,boundary,C_mean,A_c_mean,A_c_err,wall_seconds,events\n";
+    for (int i = 0; i <= 16; ++i) {
+      const double w = 30 + 0.5 * i, e = (w - 33.4) / 33.4;
+      const double a = stationary::mode(stationary::Model::Quintic, e, 8e-4);
+      f << w << "," << e << ",ebc," << 0.1 * w * (e > 0 ? 1.5 : 0.7) << "," << a << ","
+        << 0.02 * a << ",2,1000\n";
+    }
+  }
+  in.amp = in.dir / "amplitude.h5";
+  {
+    const stationary::Distribution P(stationary::Model::Cubic, 0.02, 1e-3);
+    std::vector<double> edges, dens;
+    for (int i = 0; i <= 40; ++i) edges.push_back(0.5 * i / 40);
+    for (int i = 0; i < 40; ++i) dens.push_back((P.cdf(edges[i + 1]) - P.cdf(edges[i])) / (edges[1] - edges[0]));
+    H5Writer w(in.amp);
+    w.dimension("edge", edges.size());
+    w.dimension("bin", dens.size());
+    w.dataset("hist_edges", edges, {"edge"}, "1", "edges");
+    w.dataset("hist_density", dens, {"bin"}, "1", "density");
+    w.attr("/", "model", std::string("cubic"));
+    w.attr("/", "eps", 0.02);
+    w.attr("/", "D", 1e-3);
+    w.attr("/", "wall_seconds", 1.5);
+    w.commit();
+  }
+  return in;
+}
+
+Scene scene_for(const Inputs& in) {
+  return Scene::defaults(report_schema(),
+                         {"inputs.sweeps=[\"" + in.sweep.string() + "\"]",
+                          "inputs.amplitude=[\"" + in.amp.string() + "\"]", "fit.bootstrap=0"});
+}
+
+}  // namespace
+
+TEST(Report, GathersFitsHistogramsCostsAndMissing) {
+  const auto in = write_inputs();
+  const auto d = gather_report_data(scene_for(in));
+  ASSERT_EQ(d["amplitude_fits"].size(), 1u);
+  const auto& q = d["amplitude_fits"][0]["result"]["quintic"];
+  EXPECT_NEAR(q["sigma"].get<double>(), 8e-4, 1e-9);  // exact data: exact sigma
+  EXPECT_EQ(d["amplitude_fits"][0]["result"]["preferred"], "quintic");
+  EXPECT_NEAR(d["sweeps"][0]["omega_c"].get<double>(), 33.4, 1e-9);
+  ASSERT_EQ(d["ps"]["histograms"].size(), 1u);
+  EXPECT_EQ(d["ps"]["histograms"][0]["source"], "langevin");
+  // The exact curve the file's eps and D fix integrates to 1 (trapezoid over the table).
+  const auto& c = d["ps"]["curves"][0];
+  const auto r = c["r"].get<std::vector<double>>(), p = c["p"].get<std::vector<double>>();
+  double s = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) s += 0.5 * (p[i] + p[i - 1]) * (r[i] - r[i - 1]);
+  EXPECT_NEAR(s, 1.0, 1e-3);
+  ASSERT_EQ(d["costs"].size(), 2u);
+  EXPECT_DOUBLE_EQ(d["costs"][0]["wall_seconds"].get<double>(), 34.0);
+  EXPECT_DOUBLE_EQ(d["costs"][0]["work"].get<double>(), 17000.0);
+  EXPECT_TRUE(d["missing"].contains("structure"));  // no S(k) input: said, not skipped
+  EXPECT_TRUE(d["missing"].contains("ps"));         // no SH, no particle samples
+  fs::remove_all(in.dir);
+}
+
+TEST(Report, WritesOneSelfContainedPage) {
+  const auto in = write_inputs();
+  const auto out = in.dir / "out";
+  const auto r = build_report(scene_for(in), out, "test");
+  std::ifstream f(r.html);
+  const std::string html((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  for (const char* fig : {"C_omega", "C_star", "A_c", "P_s"})
+    EXPECT_NE(html.find(std::string("alt=\"") + fig + "\" src=\"data:image/png;base64,"), std::string::npos) << fig;
+  EXPECT_EQ(html.find("http"), std::string::npos);
+  EXPECT_NE(html.find("No S(k) curves"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "report_data.json"));
+  fs::remove_all(in.dir);
+}
+
+TEST(Report, MissingMatplotlibIsARunError) {
+  const auto in = write_inputs();
+  auto sc = scene_for(in);
+  sc.set("report.python=\"/nonexistent/python3\"");
+  EXPECT_THROW(build_report(sc, in.dir / "out", "test"), RunError);
+  EXPECT_FALSE(fs::exists(in.dir / "out" / "report.html"));
+  fs::remove_all(in.dir);
+}

@@ -1,0 +1,136 @@
+// analyze_run on a run file the test builds from synthetic samples (observers fed by hand,
+// written as the runner writes them): a two-roll velocity field v_z = U cos(2 pi x / 50)
+// whose amplitude is modulated in time, with a density wave at the same k, gives back
+// C = U (within the bin discretisation), k_c = 1/50, and <A_c> of the imposed mode.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "common/h5.hpp"
+#include "common/provenance.hpp"
+#include "common/scene.hpp"
+#include "granular/analysis/run_analysis.hpp"
+#include "granular/observers/centre_of_mass_observer.hpp"
+#include "granular/observers/columns_observer.hpp"
+#include "granular/observers/fields_observer.hpp"
+#include "granular/scene_schema.hpp"
+#include "synthetic.hpp"
+
+using namespace lf::granular;
+
+TEST(RunAnalysis, SyntheticRunFileGivesTheImposedObservables) {
+  const double omega = 2 * std::numbers::pi, U = 0.5, dt = 0.1;
+  const auto scene = lf::Scene::defaults(granular_schema(), {"drive.omega=6.283185307179586", "box.lx=50.0"});
+  FieldsObserver::Config fc;
+  fc.sample_dt = dt;
+  fc.zmax = 10;
+  fc.window_periods = 1;
+  fc.block_dt = 10;
+  fc.transient = 0;
+  FieldsObserver fields(fc);
+  ColumnsObserver cols({dt, 1.0, 0.0});
+  CentreOfMassObserver com(dt);
+  test::OwnedSample s;
+  s.box.lx = 50;
+  s.box.ly = 5;
+  s.drive.omega = omega;
+  auto fill = [&](int k) {
+    s.clear();
+    s.t = k * dt;
+    // the mode's amplitude |a(t)| = U sqrt3 / (2 omega) (1 + 0.2 sin), phase fixed: walls pin it
+    const double mod = 1.0 + 0.2 * std::sin(0.05 * k);
+    for (int ix = 0; ix < 50; ++ix) {
+      const double x = ix + 0.5;
+      const double c = std::cos(2 * std::numbers::pi * x / 50.0);
+      const int layers = 4 + (c > 0 ? 1 : 0);  // denser where the flow goes up
+      for (int iz = 0; iz < layers; ++iz) s.add(x, 2.5, iz + 0.5 + 0.3 * std::sin(0.1 * k), 0, 0, U * mod * c);
+    }
+  };
+  fill(0);
+  fields.on_start(s.info(), s.view());
+  cols.on_start(s.info(), s.view());
+  com.on_start(s.info(), s.view());
+  for (int k = 1; k <= 2000; ++k) {
+    fill(k);
+    fields.on_sample(s.view());
+    cols.on_sample(s.view());
+    com.on_sample(s.view());
+  }
+  const auto path = std::filesystem::temp_directory_path() / "lf_obs_synthetic_RUN.h5";
+  {
+    lf::H5Writer w(path);
+    lf::write_provenance(w, lf::Provenance::now(1), &scene);
+    w.attr("/", "complete", std::int64_t{1});
+    w.attr("/", "t", 200.0);
+    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->write(w, "/" + o->name());
+    w.commit();
+  }
+  analysis::AnalysisOptions opt;
+  const auto r = analysis::analyze_run(path, opt);
+  const auto& j = r.summary;
+  // C: half the spread of the time-averaged profile U <mod> cos at the bin centres
+  double mean_mod = 0;
+  for (int k = 1; k <= 2000; ++k) mean_mod += (1.0 + 0.2 * std::sin(0.05 * k)) / 2000;
+  double hi = -1, lo = 1;
+  for (int ix = 0; ix < 50; ++ix) {
+    hi = std::max(hi, std::cos(2 * std::numbers::pi * (ix + 0.5) / 50.0));
+    lo = std::min(lo, std::cos(2 * std::numbers::pi * (ix + 0.5) / 50.0));
+  }
+  EXPECT_NEAR(j["C"].get<double>(), 0.5 * U * mean_mod * (hi - lo), 1e-9);
+  EXPECT_NEAR(j["C_star"].get<double>(), j["C"].get<double>() / (0.1 * omega), 1e-12);
+  EXPECT_TRUE(std::isfinite(j["C_err"].get<double>()));
+  // the density is static here (no fluctuation): S = 0 in every mode; the velocity mode
+  // fluctuates: w = U (mod - <mod>) cos -> A_c = sqrt3 U |mod - <mod>| / (2 omega)
+  ASSERT_EQ(r.A_c.size(), 2000u);
+  for (int k = 1; k <= 2000; k += 97)
+    EXPECT_NEAR(r.A_c[k - 1], std::sqrt(3.0) * U * std::abs(1.0 + 0.2 * std::sin(0.05 * k) - mean_mod) / (2 * omega), 1e-9);
+  EXPECT_NEAR(j["A_c_mean"].get<double>(),
+              [&] { double m = 0; for (double a : r.A_c) m += a / r.A_c.size(); return m; }(), 1e-12);
+  // analysis file: datasets the comparison report reads
+  const auto out = std::filesystem::temp_directory_path() / "lf_obs_synthetic_RUN.analysis.h5";
+  analysis::write_analysis(r, out);
+  lf::H5Reader a(out);
+  for (const char* d : {"/S", "/k", "/F_v", "/tau", "/A_c", "/hist_edges", "/hist_density", "/z_cm_power"})
+    EXPECT_TRUE(a.exists(d)) << d;
+  EXPECT_EQ(a.shape("/hist_edges")[0], a.shape("/hist_density")[0] + 1);
+  EXPECT_NEAR(a.attr_real("/", "C"), j["C"].get<double>(), 1e-15);
+  // the z_cm oscillation 0.3 sin(0.1 k) has frequency 0.1 / (2 pi dt) = 0.159 per time unit
+  EXPECT_NEAR(j["lfo_frequency"].get<double>(), 1.0 / (2 * std::numbers::pi), 0.01);
+}
+
+TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
+  // columns only: a travelling density wave at k = 2/50 on top of noise-free counts
+  const auto scene = lf::Scene::defaults(granular_schema(), {"box.lx=50.0"});
+  ColumnsObserver cols({0.1, 1.0, 0.0});
+  FieldsObserver fields({0.1, 1.0, 10.0, 1, 2.0, 10.0, 0.0});
+  CentreOfMassObserver com(0.1);
+  test::OwnedSample s;
+  s.box.lx = 50;
+  s.box.ly = 5;
+  auto fill = [&](int k) {
+    s.clear();
+    s.t = 0.1 * k;
+    for (int ix = 0; ix < 50; ++ix) {
+      const int n = 6 + static_cast<int>(std::lround(3 * std::cos(2 * std::numbers::pi * (2.0 * (ix + 0.5) / 50.0 - k / 16.0))));
+      for (int p = 0; p < n; ++p) s.add(ix + 0.5, 2.5, p + 0.5, 0, 0, 0);
+    }
+  };
+  fill(0);
+  for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_start(s.info(), s.view());
+  for (int k = 1; k <= 320; ++k) {
+    fill(k);
+    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_sample(s.view());
+  }
+  const auto path = std::filesystem::temp_directory_path() / "lf_obs_wave_RUN.h5";
+  {
+    lf::H5Writer w(path);
+    lf::write_provenance(w, lf::Provenance::now(1), &scene);
+    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->write(w, "/" + o->name());
+    w.commit();
+  }
+  const auto r = analysis::analyze_run(path);
+  EXPECT_NEAR(r.summary["k_c"].get<double>(), 2.0 / 50.0, 1e-12);
+  EXPECT_NEAR(r.summary["lambda_c"].get<double>(), 25.0, 1e-9);
+}
