@@ -38,6 +38,11 @@ endif()
 
 # Warnings for the project's own code only (dependencies come in as SYSTEM).
 set(LF_WARNINGS -Wall -Wextra -Wpedantic)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string&&`
+# (GCC bug 105651, fixed in GCC 13); it says nothing about the project's code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND LF_WARNINGS -Wno-restrict)
+endif()
 
 # Version and git revision, baked in at configure time.
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -54,15 +54,10 @@ void run(const GranularRunOptions& o) {
     if (o.out_dir.empty()) throw InputError("granular run: --out DIR is required");
     std::vector<std::string> sets = o.common.sets;
     if (o.seed) sets.push_back(fmt::format("run.seed={}", *o.seed));
-    Scene scene = [&] {
-      if (!o.common.from.empty()) {
-        if (!o.scene_file.empty()) throw InputError("give either a scene file or --from, not both");
-        return Scene::parse(granular::granular_schema(), read_scene_text(o.common.from),
-                            o.common.from, sets);
-      }
-      if (o.scene_file.empty()) throw InputError("granular run: a scene file (or --from/--resume) is required");
-      return Scene::load(granular::granular_schema(), o.scene_file, sets);
-    }();
+    // No scene file: the built-in default scene (the paper's narrow box, EBC, omega = 33).
+    CommonOptions with_seed = o.common;
+    with_seed.sets = sets;
+    const Scene scene = load_scene(granular::granular_schema(), o.scene_file, with_seed);
     ro.out_dir = o.out_dir;
     res = granular::run_scene(scene, ro);
   }

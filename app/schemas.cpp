@@ -2,7 +2,9 @@
 
 #include "continuum/langevin/scene_schema.hpp"
 #include "continuum/sh/scene_schema.hpp"
+#include "fitting/report/scene_schema.hpp"
 #include "granular/scene_schema.hpp"
+#include "granular/sweep/sweep_plan.hpp"
 
 namespace lf::app {
 
@@ -11,6 +13,8 @@ const std::vector<std::pair<std::string, const SceneSchema*>>& scene_schemas() {
       {"granular", &granular::granular_schema()},
       {"swift-hohenberg", &sh::scene_schema()},
       {"amplitude", &langevin::scene_schema()},
+      {"sweep", &granular::sweep::sweep_schema()},
+      {"report", &fitting::report::report_schema()},
   };
   return all;
 }

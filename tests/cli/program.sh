@@ -19,6 +19,9 @@ expect 2 "$bin" continuum ps --eps 0.1 --eta -1  # out of range
 expect 2 "$bin" continuum ps --eps 3 --eta 1e-4  # out of range
 expect 2 "$bin" continuum ps --model cubic --eps 0.1 --sigma 1e-3
 expect 2 "$bin" continuum ps --model quartic --eps 0.1 --eta 1e-3
+expect 0 "$bin" scenes
+expect 0 "$bin" scenes granular --toml
+expect 2 "$bin" scenes no-such-kind
 for sub in "granular run" "granular sweep" "granular analyze" "continuum sh" "continuum amplitude" "fit" "compare"; do
   expect 0 "$bin" $sub --help
 done

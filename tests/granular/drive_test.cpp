@@ -40,8 +40,9 @@ TEST(BiParabolicDrive, MatchesSineAtZerosAndExtremaWithContinuousVelocity) {
     EXPECT_NEAR((d.z(t + h) - d.z(t - h)) / (2 * h), d.vz(t), 1e-6);
     // acceleration +-32 A / T^2 = (8/pi^2) A omega^2, away from the joints
     const double acc = (d.vz(t + h) - d.vz(t - h)) / (2 * h);
-    if (std::fmod(t, T / 2) > 1e-3 && std::fmod(t, T / 2) < T / 2 - 1e-3)
+    if (std::fmod(t, T / 2) > 1e-3 && std::fmod(t, T / 2) < T / 2 - 1e-3) {
       EXPECT_NEAR(std::abs(acc), 8 / (std::numbers::pi * std::numbers::pi) * A * W * W, 1e-4);
+    }
   }
 }
 
