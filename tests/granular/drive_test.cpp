@@ -9,6 +9,8 @@
 #include "common/rng.hpp"
 #include "granular/drive.hpp"
 
+#include "helpers.hpp"
+
 namespace lf::granular {
 namespace {
 
@@ -46,25 +48,6 @@ TEST(BiParabolicDrive, MatchesSineAtZerosAndExtremaWithContinuousVelocity) {
   }
 }
 
-// First t >= t0 with gap <= 0, by scanning with step h and bisecting: independent of the
-// engine's quadratic / lower-bound solvers.
-double brute_contact(const std::function<double(double)>& gap, double t0, double horizon,
-                     double h = 2e-6) {
-  double a = t0, ga = gap(a);
-  for (double b = t0 + h; b < t0 + horizon; b += h) {
-    const double gb = gap(b);
-    if (gb <= 0.0 && ga > 0.0) {
-      double lo = a, hi = b;
-      for (int it = 0; it < 200; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (gap(mid) > 0.0 ? lo : hi) = mid;
-      }
-      return hi;
-    }
-    a = b, ga = gb;
-  }
-  return INFINITY;
-}
 
 void compare_with_brute_force(const Drive& d, std::uint64_t seed) {
   Rng rng(seed, 0);
@@ -78,7 +61,7 @@ void compare_with_brute_force(const Drive& d, std::uint64_t seed) {
       const double s = t - t0;
       return z0 + vz0 * s - 0.5 * g * s * s - 0.5 - d.z(t);
     };
-    const double expect = brute_contact(gap, t0, 8.0);
+    const double expect = test::brute_contact(gap, t0, 8.0);
     // follow the engine through its rechecks, as the Simulation does
     FloorHit hit = d.next_contact(t0, z0, vz0, g);
     for (int r = 0; r < 100 && hit.recheck; ++r) {

@@ -1,5 +1,7 @@
 #pragma once
 // Shared helpers of the granular tests.
+#include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -7,6 +9,26 @@
 #include "granular/scene_schema.hpp"
 
 namespace lf::granular::test {
+
+// First t >= t0 with gap(t) <= 0, by scanning with step h and bisecting: independent of the
+// engine's quadratic / lower-bound contact solvers.
+inline double brute_contact(const std::function<double(double)>& gap, double t0, double horizon,
+                            double h = 2e-6) {
+  double a = t0, ga = gap(a);
+  for (double b = t0 + h; b < t0 + horizon; b += h) {
+    const double gb = gap(b);
+    if (gb <= 0.0 && ga > 0.0) {
+      double lo = a, hi = b;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (gap(mid) > 0.0 ? lo : hi) = mid;
+      }
+      return hi;
+    }
+    a = b, ga = gb;
+  }
+  return INFINITY;
+}
 
 inline lf::Scene scene(const std::vector<std::string>& sets) {
   return lf::Scene::defaults(lf::granular::granular_schema(), sets);

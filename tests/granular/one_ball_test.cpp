@@ -87,23 +87,6 @@ TEST(OneBall, TcModelPreventsCollapse) {
   EXPECT_GE(sim.sample().z[0], 0.5 - 1e-9);
 }
 
-double brute_contact(const std::function<double(double)>& gap, double t0, double horizon) {
-  const double h = 2e-6;
-  double a = t0, ga = gap(a);
-  for (double b = t0 + h; b < t0 + horizon; b += h) {
-    const double gb = gap(b);
-    if (gb <= 0.0 && ga > 0.0) {
-      double lo = a, hi = b;
-      for (int it = 0; it < 200; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (gap(mid) > 0.0 ? lo : hi) = mid;
-      }
-      return hi;
-    }
-    a = b, ga = gb;
-  }
-  return INFINITY;
-}
 
 void vibrated_ball(const std::string& drive) {
   const double r = 0.9;
@@ -123,7 +106,7 @@ void vibrated_ball(const std::string& drive) {
     // start the scan just after the bounce (the gap is 0 there)
     const double start = t0 + 1e-5;
     ASSERT_GT(gap(start), 0.0);
-    const double expect = brute_contact(gap, start, 10.0);
+    const double expect = test::brute_contact(gap, start, 10.0);
     EXPECT_NEAR(b.t[k + 1], expect, 1e-9) << drive << " bounce " << k;
     // the collision rule with the floor's velocity
     const double before = v0 - (b.t[k + 1] - t0);
