@@ -1,5 +1,7 @@
 #include "continuum/langevin/ensemble.hpp"
 
+#include <functional>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -128,9 +130,13 @@ inline bool integrate(const S& sch, Rng* rng, const ZigguratTables& zt, double* 
 
 // Realisations i0 .. i0+L-1 from t = 0 to the end; their samples binned into the worker's
 // histograms and the block's sums unless they diverged.
+// `abort` is polled every 256 sampling segments so that a long trajectory answers SIGINT
+// within a fraction of a second; an aborted group contributes nothing (the run is discarded).
+using AbortPoll = std::function<bool()>;
+
 template <int L, class S>
 void run_group(const S& sch, const Plan& p, std::uint64_t i0, Worker& w, Block& blk,
-               std::vector<std::vector<double>>& series) {
+               std::vector<std::vector<double>>& series, const AbortPoll& abort) {
   const ZigguratTables& zt = ziggurat_tables();
   const EnsembleConfig& c = p.cfg;
   const double two_pi = 2.0 * M_PI;
@@ -160,6 +166,7 @@ void run_group(const S& sch, const Plan& p, std::uint64_t i0, Worker& w, Block& 
   std::int64_t ns = 0, nt = 0, seg = 0;
   trace(nt++);
   for (seg = 1; seg <= p.n_seg; ++seg) {
+    if ((seg & 255) == 0 && abort && abort()) return;
     const bool any = integrate<L>(sch, rng, zt, x, y, p.every, p.r2_div, (seg - 1) * p.every, div_step);
     if (!any) break;
     if (seg > p.burn_seg) {
@@ -216,15 +223,15 @@ constexpr int kLanes = 4;
 
 template <class S>
 void run_block(const S& sch, const Plan& p, std::uint64_t b, Worker& w, Block& blk,
-               std::vector<std::vector<double>>& series) {
+               std::vector<std::vector<double>>& series, const AbortPoll& abort) {
   const EnsembleConfig& c = p.cfg;
   const std::uint64_t i0 = b * p.block_size, i1 = std::min(c.realisations, i0 + p.block_size);
   blk.tr_abs.assign(p.n_trace, 0.0);
   blk.tr_abs2.assign(p.n_trace, 0.0);
   std::uint64_t i = i0;
   if (c.interleave)
-    for (; i + kLanes <= i1; i += kLanes) run_group<kLanes>(sch, p, i, w, blk, series);
-  for (; i < i1; ++i) run_group<1>(sch, p, i, w, blk, series);
+    for (; i + kLanes <= i1; i += kLanes) run_group<kLanes>(sch, p, i, w, blk, series, abort);
+  for (; i < i1; ++i) run_group<1>(sch, p, i, w, blk, series, abort);
 }
 
 Plan make_plan(const EnsembleConfig& cfg) {
@@ -271,16 +278,20 @@ EnsembleResult execute(const Plan& p, const EnsembleHooks& hooks) {
   std::atomic<std::uint64_t> next{0}, finished{0};
   std::atomic<bool> stopped{false};
   std::mutex hook_mutex;
+  const AbortPoll abort = [&]() -> bool {
+    if (stopped) return true;
+    if (hooks.stop) {
+      std::lock_guard<std::mutex> lk(hook_mutex);
+      if (hooks.stop()) stopped = true;
+    }
+    return stopped;
+  };
   auto work = [&](int t) {
     for (;;) {
-      if (hooks.stop) {
-        std::lock_guard<std::mutex> lk(hook_mutex);
-        if (hooks.stop()) stopped = true;
-      }
-      if (stopped) return;
+      if (abort()) return;
       const std::uint64_t b = next.fetch_add(1);
       if (b >= p.n_blocks) return;
-      run_block(sch, p, b, workers[t], blocks[b], series);
+      run_block(sch, p, b, workers[t], blocks[b], series, abort);
       const std::uint64_t f = ++finished;
       if (hooks.progress) {
         std::lock_guard<std::mutex> lk(hook_mutex);
