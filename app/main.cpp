@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version",
                        std::string("leidenfrost ") + kVersion + " (git " + kGitRevision + ")");
-  bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "debug logging on stderr");
+  // A callback, not a variable: subcommands run inside parse(), so the level must be set then.
+  app.add_flag_callback("-v,--verbose", [] { spdlog::set_level(spdlog::level::debug); },
+                        "debug logging on stderr");
 
   auto* granular = app.add_subcommand("granular", "particle simulations of the vibrated bed");
   granular->require_subcommand(1);
@@ -102,7 +103,6 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     status = 1;
   }
-  (void)verbose;
 #ifdef LF_HAVE_MPI
   if (under_mpi) MPI_Finalize();
 #endif
