@@ -126,22 +126,18 @@ void Simulation::Impl::schedule_all() {
 void Simulation::Impl::predict_local(std::int32_t i) {
   double best = kInf;
   EventKind kind = EventKind::None;
+  // Time until a sphere at `pos` moving at `v` touches a wall at 0 or `length` (radius 1/2).
+  auto wall_time = [](double pos, double v, double length) {
+    if (v > 0) return entering_root(length - 0.5 - pos, -v, 0.0);
+    if (v < 0) return entering_root(pos - 0.5, v, 0.0);
+    return kNever;
+  };
   if (box.x_boundary != XBoundary::Periodic) {
-    const double v = s.vx[i];
-    double tau = kNever;
-    if (v > 0)
-      tau = entering_root(box.lx - 0.5 - s.x[i], -v, 0.0);
-    else if (v < 0)
-      tau = entering_root(s.x[i] - 0.5, v, 0.0);
+    const double tau = wall_time(s.x[i], s.vx[i], box.lx);
     if (s.t[i] + tau < best) best = s.t[i] + tau, kind = EventKind::WallX;
   }
   if (!box.y_periodic) {
-    const double v = s.vy[i];
-    double tau = kNever;
-    if (v > 0)
-      tau = entering_root(box.ly - 0.5 - s.y[i], -v, 0.0);
-    else if (v < 0)
-      tau = entering_root(s.y[i] - 0.5, v, 0.0);
+    const double tau = wall_time(s.y[i], s.vy[i], box.ly);
     if (s.t[i] + tau < best) best = s.t[i] + tau, kind = EventKind::WallY;
   }
   if (box.has_floor()) {
