@@ -30,6 +30,8 @@ void analyze(const AnalyzeOptions& o) {
   if (!(o.a.min_occupancy >= 0)) throw InputError("--min-occupancy must be >= 0");
   if (!(o.a.fit_lo > 0 && o.a.fit_lo < o.a.fit_hi && o.a.fit_hi <= 1))
     throw InputError(fmt::format("--fit-window {} {}: need 0 < lo < hi <= 1", o.a.fit_lo, o.a.fit_hi));
+  if (!(o.a.tail_excess >= 0 && o.a.tail_excess <= 10)) throw InputError("--fit-tail-excess must be in [0, 10]");
+  if (!(o.a.noise_sigmas >= 0 && o.a.noise_sigmas <= 100)) throw InputError("--fit-noise-sigmas must be in [0, 100]");
   if (o.a.blocks < 1 || o.a.blocks > 1000) throw InputError("--blocks must be in [1, 1000]");
   if (o.a.hist_bins < 1 || o.a.hist_bins > 100000) throw InputError("--hist-bins must be in [1, 100000]");
   const std::filesystem::path in(o.run_file);
@@ -43,9 +45,10 @@ void analyze(const AnalyzeOptions& o) {
     emit_json(j);
   } else {
     fmt::print("C = {} +- {}   C* = {} +- {}\n", num(j, "C"), num(j, "C_err"), num(j, "C_star"), num(j, "C_star_err"));
-    fmt::print("tau_v = {} +- {} (fit window {} .. {})\n", num(j, "tau_v"), num(j, "tau_v_err"),
+    fmt::print("tau_v = {} +- {} (fit window {} .. {}, floor {})\n", num(j, "tau_v"), num(j, "tau_v_err"),
                j["tau_v_fit_window"][0].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][0].get<double>()),
-               j["tau_v_fit_window"][1].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][1].get<double>()));
+               j["tau_v_fit_window"][1].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][1].get<double>()),
+               num(j, "tau_v_floor"));
     fmt::print("k_c = {} +- {}   lambda_c = {}   S_m = {} +- {}\n", num(j, "k_c"), num(j, "k_c_err"),
                num(j, "lambda_c"), num(j, "S_m"), num(j, "S_m_err"));
     fmt::print("<A_c> = {} +- {}   std A_c = {}\n", num(j, "A_c_mean"), num(j, "A_c_err"), num(j, "A_c_std"));
@@ -63,7 +66,12 @@ void register_granular_analyze(CLI::App& granular) {
   cmd->add_option("--min-occupancy", o->a.min_occupancy,
                   "bins used by C and F_v: mean particles per bin and sample >= this (default 0.1)");
   cmd->add_option("--fit-hi", o->a.fit_hi, "tau_v fit window starts where F_v first drops below this (0.5)");
-  cmd->add_option("--fit-lo", o->a.fit_lo, "tau_v fit window ends before F_v first drops below this (0.05)");
+  cmd->add_option("--fit-lo", o->a.fit_lo,
+                  "tau_v fit window ends before F_v first drops below this, or below its noise floor (0.005)");
+  cmd->add_option("--fit-tail-excess", o->a.tail_excess,
+                  "tau_v fit window skips the quick initial decay: lags where F_v exceeds the fitted tail by this fraction (0.1)");
+  cmd->add_option("--fit-noise-sigmas", o->a.noise_sigmas,
+                  "tau_v noise floor: this many rms of F_v over its upper half of lags (3; 0: none)");
   cmd->add_option("--blocks", o->a.blocks, "blocks for the errors of C, tau_v, k_c, S_m (5)");
   cmd->add_option("--k-max", o->a.k_max, "k_c is searched in 0 < k <= k_max (0.1; 0: every mode)");
   cmd->add_option("--hist-bins", o->a.hist_bins, "bins of the A_c histogram (40)");

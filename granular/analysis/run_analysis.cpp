@@ -81,7 +81,7 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
   for (std::size_t w = 0; w < nw; ++w)
     for (std::size_t b = 0; b < nb; ++b) occ[b] += cnt[w * nb + b];
   for (double& o : occ) o /= std::max(stot, 1.0);
-  CorrelationOptions co{opt.min_occupancy, opt.fit_hi, opt.fit_lo};
+  CorrelationOptions co{opt.min_occupancy, opt.fit_hi, opt.fit_lo, opt.tail_excess, opt.noise_sigmas};
   VelocityCorrelation vc(nw, nb, dt);
   r.fv = vc.compute(vx, vz, cnt, occ, co);
   // block errors of tau_v
@@ -103,6 +103,7 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
   j["tau_v_err"] = std::isfinite(e.error) ? e.error : r.fv.fit.tau_v_err;
   j["tau_v_fit_error"] = r.fv.fit.tau_v_err;
   j["tau_v_fit_window"] = {r.fv.fit.window_lo, r.fv.fit.window_hi};
+  j["tau_v_floor"] = r.fv.fit.floor;
   j["F_v_bins"] = r.fv.bins_used;
 }
 

@@ -20,7 +20,8 @@ namespace lf::granular::analysis {
 
 struct AnalysisOptions {
   double min_occupancy = 0.1;  // bins used by C and F_v: mean particles per sample >= this
-  double fit_hi = 0.5, fit_lo = 0.05;  // tau_v fit window on F_v
+  double fit_hi = 0.5, fit_lo = 0.005;  // tau_v fit window on F_v (velocity_correlation.hpp)
+  double tail_excess = 0.1, noise_sigmas = 3.0;
   int blocks = 5;              // blocks for the errors of C, tau_v, k_c, S_m
   int hist_bins = 40;          // histogram of A_c(t)
   double k_max = 0.1;          // k_c searched in 0 < k <= k_max (0: all modes)

@@ -1,5 +1,6 @@
 #include "granular/analysis/velocity_correlation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -76,30 +77,50 @@ VelocityCorrelationResult VelocityCorrelation::compute(std::span<const double> v
   }
   const double F0 = r.F.empty() ? 0.0 : r.F[0];
   for (double& x : r.F) x = F0 > 0 ? x / F0 : kNaN;
-  r.fit = fit_exponential_tail(r.tau, r.F, opt.fit_hi, opt.fit_lo);
+  r.fit = fit_exponential_tail(r.tau, r.F,
+                               {opt.fit_hi, opt.fit_lo, opt.tail_excess, opt.noise_sigmas * upper_half_rms(r.F)});
   return r;
 }
 
-CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const double> F, double fit_hi,
-                                    double fit_lo) {
-  CorrelationFit fit{kNaN, kNaN, kNaN, kNaN, kNaN};
+double upper_half_rms(std::span<const double> F) {
+  const std::size_t from = F.size() / 2 + 1;
+  if (from >= F.size()) return 0.0;
+  double s = 0;
+  for (std::size_t i = from; i < F.size(); ++i) s += F[i] * F[i];
+  return std::sqrt(s / static_cast<double>(F.size() - from));
+}
+
+CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const double> F,
+                                    const TailWindow& w) {
+  CorrelationFit fit{kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+  const double floor = std::max(w.fit_lo, w.noise_floor);
+  fit.floor = floor;
   std::size_t lo = 1;
-  while (lo < F.size() && !(F[lo] < fit_hi)) ++lo;
+  while (lo < F.size() && !(F[lo] < w.fit_hi)) ++lo;
   std::size_t hi = lo;  // exclusive
-  while (hi < F.size() && F[hi] >= fit_lo && F[hi] > 0) ++hi;
+  while (hi < F.size() && F[hi] >= floor && F[hi] > 0) ++hi;
+  double c0 = 0, c1 = 0, cov11 = 0;
+  const auto line = [&] {
+    double cov00, cov01, sumsq;
+    std::vector<double> x(tau.begin() + static_cast<std::ptrdiff_t>(lo), tau.begin() + static_cast<std::ptrdiff_t>(hi));
+    std::vector<double> y;
+    for (std::size_t i = lo; i < hi; ++i) y.push_back(std::log(F[i]));
+    // gsl_fit_linear estimates the covariance from the scatter about the line.
+    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  };
   if (lo >= F.size() || hi < lo + 3) return fit;
-  std::vector<double> x(tau.begin() + static_cast<std::ptrdiff_t>(lo), tau.begin() + static_cast<std::ptrdiff_t>(hi));
-  std::vector<double> y;
-  for (std::size_t i = lo; i < hi; ++i) y.push_back(std::log(F[i]));
-  double c0, c1, cov00, cov01, cov11, sumsq;
-  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  line();
+  // peel the quick decay off the front: it lies above the tail's extrapolation
+  while (hi >= lo + 4 && F[lo] > (1.0 + w.tail_excess) * std::exp(c0 + c1 * tau[lo])) {
+    ++lo;
+    line();
+  }
   if (!(c1 < 0)) return fit;
-  // gsl_fit_linear estimates the covariance from the scatter about the line.
   fit.tau_v = -1.0 / c1;
   fit.tau_v_err = std::sqrt(cov11) / (c1 * c1);
   fit.amplitude = std::exp(c0);
-  fit.window_lo = x.front();
-  fit.window_hi = x.back();
+  fit.window_lo = tau[lo];
+  fit.window_hi = tau[hi - 1];
   return fit;
 }
 

@@ -8,9 +8,15 @@
 // window where such a bin is empty its delta v is taken as 0. The lag sum over t is done
 // by FFT (FFTW, zero-padded, planned once per object) and divided by the number of pairs
 // (n_w - m) at lag m.
-// tau_v: from F_v ~ exp(-tau / tau_v) on its long-time decay, a least-squares line through
-// ln F_v (GSL gsl_fit_linear) on the fit window [first lag >= 1 where F_v < fit_hi, last
-// lag before F_v first falls below fit_lo], both reported.
+// tau_v: from F_v ~ exp(-tau / tau_v) on its long-time decay ("an initial quick,
+// power-law-like decay followed by a slower exponential decrease", sec:ConvectionTransient),
+// a least-squares line through ln F_v (GSL gsl_fit_linear) on the fit window:
+//   start: the first lag >= 1 where F_v < fit_hi; then the line is fitted and the start moved
+//          on while F_v there exceeds the fitted tail by more than the fraction tail_excess
+//          (the quick decay adds to the tail: it lies above the tail's extrapolation);
+//   end:   the last lag before F_v first falls below the floor max(fit_lo, noise_sigmas x
+//          the rms of F_v over the upper half of the lags, where nothing is correlated).
+// The window, the floor and the fit are reported; fewer than 3 lags in it give NaN.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -21,6 +27,15 @@ struct CorrelationFit {
   double tau_v = 0, tau_v_err = 0;  // NaN when the window holds fewer than 3 lags
   double amplitude = 0;             // F_v ~ amplitude exp(-tau / tau_v) in the window
   double window_lo = 0, window_hi = 0;  // fit window in time units
+  double floor = 0;                 // the F_v level that ended the window
+};
+
+// Where the exponential tail is looked for (see the header comment).
+struct TailWindow {
+  double fit_hi = 0.5;       // window starts below this
+  double fit_lo = 0.005;     // absolute floor
+  double tail_excess = 0.1;  // F_v above the fitted tail by more than this: still the quick decay
+  double noise_floor = 0.0;  // floor from the noise of F_v (0: none)
 };
 
 struct VelocityCorrelationResult {
@@ -31,7 +46,7 @@ struct VelocityCorrelationResult {
 
 struct CorrelationOptions {
   double min_occupancy = 0.1;
-  double fit_hi = 0.5, fit_lo = 0.05;
+  double fit_hi = 0.5, fit_lo = 0.005, tail_excess = 0.1, noise_sigmas = 3.0;
 };
 
 class VelocityCorrelation {
@@ -57,6 +72,8 @@ class VelocityCorrelation {
 
 // The exponential fit alone (used on block correlations too).
 CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const double> F,
-                                    double fit_hi, double fit_lo);
+                                    const TailWindow& w);
+// rms of F over its upper half of lags (the noise level of an uncorrelated estimate).
+double upper_half_rms(std::span<const double> F);
 
 }  // namespace lf::granular::analysis

@@ -30,7 +30,12 @@ SceneSchema build() {
          "bins used by C and F_v: mean particles per bin and sample >= this");
   s.integer("analysis.blocks", 5, 1, 1000, "blocks for the errors of C, tau_v, k_c, S_m");
   s.real("analysis.fit_hi", 0.5, 1e-6, 1.0, "1", "tau_v fit window starts where F_v drops below this");
-  s.real("analysis.fit_lo", 0.05, 1e-6, 1.0, "1", "tau_v fit window ends before F_v drops below this");
+  s.real("analysis.fit_lo", 0.005, 1e-6, 1.0, "1",
+         "tau_v fit window ends before F_v drops below this (or below noise_sigmas x its noise)");
+  s.real("analysis.tail_excess", 0.1, 0.0, 10.0, "1",
+         "tau_v fit window skips the quick initial decay: lags where F_v exceeds the fitted tail by this fraction");
+  s.real("analysis.noise_sigmas", 3.0, 0.0, 100.0, "1",
+         "tau_v fit window ends where F_v falls below this many noise rms (of its upper half of lags)");
   s.real("analysis.k_max", 0.1, 0.0, 1e3, "1/d", "k_c is searched in 0 < k <= k_max (0: every mode)");
   s.integer("analysis.hist_bins", 40, 1, 100000, "bins of the A_c histogram");
   return s;
@@ -91,6 +96,8 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   p.analysis.blocks = static_cast<int>(s.integer("analysis.blocks"));
   p.analysis.fit_hi = s.real("analysis.fit_hi");
   p.analysis.fit_lo = s.real("analysis.fit_lo");
+  p.analysis.tail_excess = s.real("analysis.tail_excess");
+  p.analysis.noise_sigmas = s.real("analysis.noise_sigmas");
   p.analysis.k_max = s.real("analysis.k_max");
   p.analysis.hist_bins = static_cast<int>(s.integer("analysis.hist_bins"));
   if (!(p.analysis.fit_lo < p.analysis.fit_hi))

@@ -11,7 +11,7 @@
 //   set = ["observe.column_dt=0.1"]         # extra settings for every point
 //   out = "sweeps/narrow_ebc"               # output directory (relative to the working dir)
 //   workers = 0                             # 0: every core
-//   [analysis]  min_occupancy, blocks, fit_hi, fit_lo, hist_bins (as `granular analyze`)
+//   [analysis]  min_occupancy, blocks, fit_hi, fit_lo, fast_ratio, noise_sigmas, hist_bins (as `granular analyze`)
 //
 // Point seeds: run.seed = SplitMix64 hash of (seed, boundary, omega, seed index), so a
 // point's trajectory does not depend on the order, the number of workers or of MPI ranks.

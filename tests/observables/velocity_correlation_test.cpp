@@ -26,7 +26,7 @@ TEST(VelocityCorrelation, ExponentialSignalGivesItsCorrelationTime) {
       }
     }
   VelocityCorrelation vc(nw, nb, dt);
-  const auto res = vc.compute(vx, vz, cnt, occ, {0.1, 0.5, 0.05});
+  const auto res = vc.compute(vx, vz, cnt, occ, {0.1, 0.5, 0.05, 0.1, 3.0});
   EXPECT_EQ(res.bins_used, nb - 1);
   EXPECT_DOUBLE_EQ(res.F[0], 1.0);
   for (int m = 1; m <= 5; ++m) EXPECT_NEAR(res.F[m], q * std::pow(rho, m), 0.02);
@@ -43,10 +43,59 @@ TEST(VelocityCorrelation, ExactExponentialFit) {
     tau.push_back(0.5 * m);
     F.push_back(m == 0 ? 1.0 : 0.8 * std::exp(-0.5 * m / 3.0));
   }
-  const auto fit = fit_exponential_tail(tau, F, 0.5, 0.05);
+  const auto fit = fit_exponential_tail(tau, F, {0.5, 0.05, 0.1, 0.0});
   EXPECT_NEAR(fit.tau_v, 3.0, 1e-9);
   EXPECT_NEAR(fit.amplitude, 0.8, 1e-9);
   // window: first F < 0.5 is m = 3 (0.8 e^-0.5 = 0.485), last F >= 0.05 is m = 16
   EXPECT_NEAR(fit.window_lo, 1.5, 1e-12);
   EXPECT_NEAR(fit.window_hi, 8.0, 1e-12);
+}
+
+// The paper's shape of F_v: a quick decay, then a slow exponential tail of small amplitude.
+// F = 0.6 e^(-m / 0.3) + 0.05 e^(-m dt / 4) (m >= 1): the window must skip lag 1 (the quick
+// part is 45% of the tail there) and fit the tail (the quick part left at lag 2 is 1.7%).
+TEST(VelocityCorrelation, FitSkipsTheQuickDecay) {
+  std::vector<double> tau, F;
+  const double dt = 0.25;
+  for (int m = 0; m < 200; ++m) {
+    tau.push_back(dt * m);
+    F.push_back(m == 0 ? 1.0 : 0.6 * std::exp(-m / 0.3) + 0.05 * std::exp(-dt * m / 4.0));
+  }
+  const auto fit = fit_exponential_tail(tau, F, {0.5, 0.005, 0.1, 0.0});
+  EXPECT_NEAR(fit.tau_v, 4.0, 0.02 * 4.0);
+  EXPECT_NEAR(fit.amplitude, 0.05, 0.002);
+  EXPECT_GE(fit.window_lo, 2 * dt);
+  // ends before F < 0.005: 0.05 e^(-t/4) = 0.005 at t = 4 ln 10 = 9.21
+  EXPECT_NEAR(fit.window_hi, 9.0, 1e-12);
+  // the previous rule (stop below 0.05) finds no tail at all here
+  EXPECT_TRUE(std::isnan(fit_exponential_tail(tau, F, {0.5, 0.05, 0.1, 0.0}).tau_v));
+}
+
+// Fast + slow AR(1) signals: F(m) = qf rf^m + qs rs^m exactly (m >= 1). The window ends at
+// the estimated noise floor, and tau_v is the slow time.
+TEST(VelocityCorrelation, TwoTimeSignalGivesTheSlowTime) {
+  const std::size_t nw = 2000, nb = 40;
+  const double dt = 0.2, tau_f = 0.1, tau_s = 1.5, qf = 0.5, qs = 0.08, r = 0.42;
+  const double rf = std::exp(-dt / tau_f), rs = std::exp(-dt / tau_s);
+  lf::Rng rng(5, 9);
+  std::vector<double> vx(nw * nb), vz(nw * nb), cnt(nw * nb, 20.0), occ(nb, 1.0);
+  for (auto* v : {&vx, &vz})
+    for (std::size_t b = 0; b < nb; ++b) {
+      double f = std::sqrt(qf) * rng.normal(), s = std::sqrt(qs) * rng.normal();
+      for (std::size_t w = 0; w < nw; ++w) {
+        (*v)[w * nb + b] = f + s + std::sqrt(r) * rng.normal();
+        f = rf * f + std::sqrt(qf * (1 - rf * rf)) * rng.normal();
+        s = rs * s + std::sqrt(qs * (1 - rs * rs)) * rng.normal();
+      }
+    }
+  VelocityCorrelation vc(nw, nb, dt);
+  const auto res = vc.compute(vx, vz, cnt, occ, {0.1, 0.5, 0.005, 0.1, 3.0});
+  for (int m = 1; m <= 4; ++m)
+    EXPECT_NEAR(res.F[m], qf * std::pow(rf, m) + qs * std::pow(rs, m), 0.01) << m;
+  EXPECT_NEAR(res.fit.tau_v, tau_s, 0.15 * tau_s);
+  EXPECT_GT(res.fit.floor, 0.005);  // the noise, not the absolute floor, ended the window
+  EXPECT_LT(res.fit.floor, 0.02);
+  EXPECT_GE(res.fit.window_lo, dt);
+  // the window ends near where the slow part meets the floor
+  EXPECT_NEAR(res.fit.window_hi, tau_s * std::log(qs / res.fit.floor), 0.6);
 }
