@@ -220,6 +220,7 @@ void write_analysis(const AnalysisResult& r, const std::filesystem::path& out) {
   w.attr("/F_v", "fit_window_hi", r.fv.fit.window_hi);
   w.attr("/F_v", "fit_amplitude", r.fv.fit.amplitude);
   w.attr("/F_v", "tau_v", r.fv.fit.tau_v);
+  w.attr("/F_v", "fit_floor", r.fv.fit.floor);
   w.scale("t", r.t_columns, "sqrt(d/g)", "column sample time");
   w.dataset("A_c", r.A_c, {"t"}, "1", "critical amplitude A_c(t) = sqrt3 |w^(k_c, t)| / omega");
   w.scale("hist_edges", r.A_hist.edges, "1", "edges of the A_c histogram bins");
