@@ -7,7 +7,7 @@ namespace lf::granular {
 
 void CellGrid::setup(std::size_t n_spheres) {
   head.assign(static_cast<std::size_t>(n[0]) * n[1] * n[2], -1);
-  next.assign(n_spheres, -1);
+  next_buf.assign(n_spheres + 1, -1);
   prev.assign(n_spheres, -1);
   for (auto& v : c) v.assign(n_spheres, 0);
 }
@@ -25,6 +25,7 @@ void CellGrid::insert(std::int32_t k, int ix, int iy, int iz) {
   c[2][k] = iz;
   const int id = cell_id(ix, iy, iz);
   const std::int32_t h = head[id];
+  std::int32_t* next = this->next();
   next[k] = h;
   prev[k] = -1;
   if (h >= 0) prev[h] = k;
@@ -32,6 +33,7 @@ void CellGrid::insert(std::int32_t k, int ix, int iy, int iz) {
 }
 
 void CellGrid::remove(std::int32_t k) {
+  std::int32_t* next = this->next();
   const std::int32_t p = prev[k], nx = next[k];
   if (p >= 0)
     next[p] = nx;
@@ -41,19 +43,9 @@ void CellGrid::remove(std::int32_t k) {
   next[k] = prev[k] = -1;
 }
 
-double CellGrid::face_lo(int d, int i) const {
-  if (i == 0 && !periodic[d]) return -std::numeric_limits<double>::infinity();
-  return lo[d] + i * size[d];
-}
-
-double CellGrid::face_hi(int d, int i) const {
-  if (i == n[d] - 1) return periodic[d] ? lo[d] + length[d] : std::numeric_limits<double>::infinity();
-  return lo[d] + (i + 1) * size[d];
-}
-
 std::size_t CellGrid::memory_bytes() const {
   return head.size() * sizeof(std::int32_t) +
-         (next.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
+         (next_buf.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
 }
 
 }  // namespace lf::granular

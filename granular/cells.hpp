@@ -7,6 +7,7 @@
 // its cell-crossing events, never by re-binning a rounded position.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace lf::granular {
@@ -19,20 +20,31 @@ struct CellGrid {
   std::array<bool, 3> periodic{false, false, false};
 
   std::vector<std::int32_t> head;   // per cell: first sphere, -1 if empty
-  std::vector<std::int32_t> next;   // per sphere: next in its cell, -1
+  // per sphere k, at [k + 1]: next sphere in its cell, -1; [0] = -1 so that "the next of
+  // none" is none (the pair scan walks two steps of a list without branching)
+  std::vector<std::int32_t> next_buf;
   std::vector<std::int32_t> prev;   // per sphere: previous in its cell, -1
   std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
 
   void setup(std::size_t n_spheres);
   int cell_id(int ix, int iy, int iz) const { return (iz * n[1] + iy) * n[0] + ix; }
+  const std::int32_t* next() const { return next_buf.data() + 1; }  // next()[-1] == -1
+  std::int32_t* next() { return next_buf.data() + 1; }
   int cell_of(std::size_t k) const { return cell_id(c[0][k], c[1][k], c[2][k]); }
   // Bin a position (used only to place spheres initially or on restore).
   int coord(int d, double pos) const;
   void insert(std::int32_t k, int ix, int iy, int iz);
   void remove(std::int32_t k);
   // Lower and upper face of sphere k's cell along d (+-inf for the open ends).
-  double face_lo(int d, int i) const;
-  double face_hi(int d, int i) const;
+  double face_lo(int d, int i) const {
+    if (i == 0 && !periodic[d]) return -std::numeric_limits<double>::infinity();
+    return lo[d] + i * size[d];
+  }
+  double face_hi(int d, int i) const {
+    if (i == n[d] - 1)
+      return periodic[d] ? lo[d] + length[d] : std::numeric_limits<double>::infinity();
+    return lo[d] + (i + 1) * size[d];
+  }
   std::size_t memory_bytes() const;
 };
 

@@ -48,7 +48,7 @@ void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
             cc[d] = (cc[d] + grid.n[d]) % grid.n[d];
           }
         if (skip) continue;
-        for (std::int32_t j = grid.head[grid.cell_id(cc[0], cc[1], cc[2])]; j >= 0; j = grid.next[j]) {
+        for (std::int32_t j = grid.head[grid.cell_id(cc[0], cc[1], cc[2])]; j >= 0; j = grid.next()[j]) {
           if (j == i) continue;
           double r[3] = {xi - s.x_at(j, at), yi - s.y_at(j, at), zi - s.z_at(j, at)};
           const double L[3] = {grid.length[0], grid.length[1], box.lz};
@@ -64,14 +64,14 @@ void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
 
 void Simulation::Impl::check_all(double at) const {
   for (std::size_t k = 0; k < s.size(); ++k) {
-    if (s.t[k] > at) throw RunError(fmt::format("check: sphere {} ahead of time", k));
+    if (s.p[k].t > at) throw RunError(fmt::format("check: sphere {} ahead of time", k));
     check_sphere(static_cast<std::int32_t>(k), at);
   }
   // energy balance: kinetic + potential = initial + floor work - dissipated
   double ke = 0, pe = 0;
   for (std::size_t k = 0; k < s.size(); ++k) {
     const double vz = s.vz_at(k, at);
-    ke += 0.5 * (s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + vz * vz);
+    ke += 0.5 * (s.p[k].vx * s.p[k].vx + s.p[k].vy * s.p[k].vy + vz * vz);
     pe += g * s.z_at(k, at);
   }
   const double residual = ke + pe - (e_initial + floor_work - dissipated);

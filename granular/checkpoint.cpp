@@ -40,15 +40,15 @@ void Simulation::save_checkpoint(H5Writer& out, const std::string& group) const 
   auto integer = [&](const std::string& name, const std::vector<std::int64_t>& v, const std::string& doc) {
     out.dataset(group + "/" + name, v, {dim}, "", doc);
   };
-  real("x", m.s.x, "x at the sphere's own time");
-  real("y", m.s.y, "y at the sphere's own time");
-  real("z", m.s.z, "z at the sphere's own time");
-  real("vx", m.s.vx, "v_x at the sphere's own time");
-  real("vy", m.s.vy, "v_y at the sphere's own time");
-  real("vz", m.s.vz, "v_z at the sphere's own time");
-  real("t", m.s.t, "the sphere's own time");
+  real("x", m.s.column(&Sphere::x), "x at the sphere's own time");
+  real("y", m.s.column(&Sphere::y), "y at the sphere's own time");
+  real("z", m.s.column(&Sphere::z), "z at the sphere's own time");
+  real("vx", m.s.column(&Sphere::vx), "v_x at the sphere's own time");
+  real("vy", m.s.column(&Sphere::vy), "v_y at the sphere's own time");
+  real("vz", m.s.column(&Sphere::vz), "v_z at the sphere's own time");
+  real("t", m.s.column(&Sphere::t), "the sphere's own time");
   real("last_collision", m.s.last_collision, "time of the sphere's last collision (TC model)");
-  integer("counter", to_i64(m.s.counter), "collisions of the sphere (invalidation counter)");
+  integer("counter", to_i64(m.s.column(&Sphere::counter)), "collisions of the sphere (invalidation counter)");
   integer("cell_x", to_i64(m.grid.c[0]), "cell coordinate x");
   integer("cell_y", to_i64(m.grid.c[1]), "cell coordinate y");
   integer("cell_z", to_i64(m.grid.c[2]), "cell coordinate z");
@@ -107,11 +107,18 @@ Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string
     if (v.size() != n) throw InputError(fmt::format("{}: {}/{} has the wrong size", in.path().string(), group, name));
     return v;
   };
-  real("x", m.s.x), real("y", m.s.y), real("z", m.s.z);
-  real("vx", m.s.vx), real("vy", m.s.vy), real("vz", m.s.vz);
-  real("t", m.s.t), real("last_collision", m.s.last_collision);
+  {
+    std::vector<double> col;
+    for (auto [name, field] : {std::pair{"x", &Sphere::x}, {"y", &Sphere::y}, {"z", &Sphere::z},
+                               {"vx", &Sphere::vx}, {"vy", &Sphere::vy}, {"vz", &Sphere::vz},
+                               {"t", &Sphere::t}}) {
+      real(name, col);
+      for (std::size_t k = 0; k < n; ++k) m.s.p[k].*field = col[k];
+    }
+  }
+  real("last_collision", m.s.last_collision);
   const auto cnt = integer("counter");
-  for (std::size_t k = 0; k < n; ++k) m.s.counter[k] = static_cast<std::uint32_t>(cnt[k]);
+  for (std::size_t k = 0; k < n; ++k) m.s.p[k].counter = static_cast<std::uint32_t>(cnt[k]);
   for (int d = 0; d < 3; ++d) {
     m.grid.n[d] = static_cast<int>(geo[4 * d]);
     m.grid.lo[d] = geo[4 * d + 1];

@@ -3,6 +3,8 @@
 // binary min-heap ordered by (time, sphere). The total order makes the processing order
 // independent of the heap's shape, so a calendar rebuilt from a checkpoint pops the same
 // sequence. update() moves an entry up or down in O(log N); nothing allocates after init.
+// Each heap slot holds its time next to its sphere, so sifting compares without chasing
+// an index into a separate time array.
 #include <cstdint>
 #include <vector>
 
@@ -11,64 +13,68 @@ namespace lf::granular {
 class EventQueue {
  public:
   void init(std::size_t n, const double* times) {
-    time_.assign(times, times + n);
     heap_.resize(n);
     pos_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
-      heap_[k] = static_cast<std::int32_t>(k);
+      heap_[k] = Entry{times[k], static_cast<std::int32_t>(k)};
       pos_[k] = static_cast<std::int32_t>(k);
     }
-    for (std::size_t k = n / 2; k-- > 0;) down(static_cast<std::int32_t>(k));
+    for (std::size_t k = n / 2; k-- > 0;) down(static_cast<std::int32_t>(k), heap_[k]);
   }
-  std::int32_t top() const { return heap_[0]; }
-  double top_time() const { return time_[heap_[0]]; }
-  double time(std::int32_t k) const { return time_[k]; }
+  std::int32_t top() const { return heap_[0].k; }
+  double top_time() const { return heap_[0].t; }
+  double time(std::int32_t k) const { return heap_[pos_[k]].t; }
   bool empty() const { return heap_.empty(); }
   void update(std::int32_t k, double t) {
-    const double old = time_[k];
-    time_[k] = t;
+    const std::int32_t p = pos_[k];
+    const double old = heap_[p].t;
+    const Entry e{t, k};
     if (t < old)
-      up(pos_[k]);
+      up(p, e);
     else
-      down(pos_[k]);
+      down(p, e);
   }
   std::size_t memory_bytes() const {
-    return time_.size() * sizeof(double) + (heap_.size() + pos_.size()) * sizeof(std::int32_t);
+    return heap_.size() * sizeof(Entry) + pos_.size() * sizeof(std::int32_t);
   }
 
  private:
-  bool less(std::int32_t a, std::int32_t b) const {
-    return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
+  struct Entry {
+    double t;
+    std::int32_t k;
+  };
+  static bool less(const Entry& a, const Entry& b) {
+    return a.t < b.t || (a.t == b.t && a.k < b.k);
   }
-  void up(std::int32_t p) {
-    const std::int32_t k = heap_[p];
+  // Sift entry e, to be placed at slot p, towards the root.
+  void up(std::int32_t p, Entry e) {
     while (p > 0) {
       const std::int32_t parent = (p - 1) >> 1;
-      if (!less(k, heap_[parent])) break;
+      if (!less(e, heap_[parent])) break;
       heap_[p] = heap_[parent];
-      pos_[heap_[p]] = p;
+      pos_[heap_[p].k] = p;
       p = parent;
     }
-    heap_[p] = k;
-    pos_[k] = p;
+    heap_[p] = e;
+    pos_[e.k] = p;
   }
-  void down(std::int32_t p) {
+  // Sift entry e, to be placed at slot p, towards the leaves.
+  void down(std::int32_t p, Entry e) {
     const std::int32_t n = static_cast<std::int32_t>(heap_.size());
-    const std::int32_t k = heap_[p];
     while (true) {
       std::int32_t child = 2 * p + 1;
       if (child >= n) break;
       if (child + 1 < n && less(heap_[child + 1], heap_[child])) ++child;
-      if (!less(heap_[child], k)) break;
+      if (!less(heap_[child], e)) break;
       heap_[p] = heap_[child];
-      pos_[heap_[p]] = p;
+      pos_[heap_[p].k] = p;
       p = child;
     }
-    heap_[p] = k;
-    pos_[k] = p;
+    heap_[p] = e;
+    pos_[e.k] = p;
   }
-  std::vector<double> time_;
-  std::vector<std::int32_t> heap_, pos_;
+  std::vector<Entry> heap_;
+  std::vector<std::int32_t> pos_;
 };
 
 }  // namespace lf::granular

@@ -86,39 +86,39 @@ void Simulation::Impl::initial_state() {
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t site = order[k];
     const std::size_t ix = site % ax.n, iy = (site / ax.n) % ay.n, iz = site / (ax.n * ay.n);
-    s.x[k] = ax.first + ix * ax.step + jx * (2.0 * pos_rng.uniform() - 1.0);
-    s.y[k] = ay.first + iy * ay.step + jy * (2.0 * pos_rng.uniform() - 1.0);
-    s.z[k] = az.first + iz * az.step + jz * (2.0 * pos_rng.uniform() - 1.0);
+    s.p[k].x = ax.first + ix * ax.step + jx * (2.0 * pos_rng.uniform() - 1.0);
+    s.p[k].y = ay.first + iy * ay.step + jy * (2.0 * pos_rng.uniform() - 1.0);
+    s.p[k].z = az.first + iz * az.step + jz * (2.0 * pos_rng.uniform() - 1.0);
     // jitter never pushes a sphere into a wall (clamping only moves it towards its site)
     auto inside = [](double v, double L) {
       return L - 1.0 > 4e-6 ? std::clamp(v, 0.5 + 1e-6, L - 0.5 - 1e-6) : 0.5 * L;
     };
-    if (box.x_boundary != XBoundary::Periodic) s.x[k] = inside(s.x[k], box.lx);
-    if (!box.y_periodic) s.y[k] = inside(s.y[k], box.ly);
+    if (box.x_boundary != XBoundary::Periodic) s.p[k].x = inside(s.p[k].x, box.lx);
+    if (!box.y_periodic) s.p[k].y = inside(s.p[k].y, box.ly);
   }
   const double sd = std::sqrt(T0);
   for (std::size_t k = 0; k < n; ++k) {
-    s.vx[k] = sd * vel_rng.normal();
-    s.vy[k] = sd * vel_rng.normal();
-    s.vz[k] = sd * vel_rng.normal();
+    s.p[k].vx = sd * vel_rng.normal();
+    s.p[k].vy = sd * vel_rng.normal();
+    s.p[k].vz = sd * vel_rng.normal();
   }
   if (box.z_periodic && n > 1 && T0 > 0) {
     // a gas at rest with temperature exactly T0
     double m[3] = {0, 0, 0};
-    for (std::size_t k = 0; k < n; ++k) m[0] += s.vx[k], m[1] += s.vy[k], m[2] += s.vz[k];
+    for (std::size_t k = 0; k < n; ++k) m[0] += s.p[k].vx, m[1] += s.p[k].vy, m[2] += s.p[k].vz;
     for (double& c : m) c /= static_cast<double>(n);
     double sq = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      s.vx[k] -= m[0], s.vy[k] -= m[1], s.vz[k] -= m[2];
-      sq += s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + s.vz[k] * s.vz[k];
+      s.p[k].vx -= m[0], s.p[k].vy -= m[1], s.p[k].vz -= m[2];
+      sq += s.p[k].vx * s.p[k].vx + s.p[k].vy * s.p[k].vy + s.p[k].vz * s.p[k].vz;
     }
     const double f = std::sqrt(3.0 * static_cast<double>(n) * T0 / sq);
-    for (std::size_t k = 0; k < n; ++k) s.vx[k] *= f, s.vy[k] *= f, s.vz[k] *= f;
+    for (std::size_t k = 0; k < n; ++k) s.p[k].vx *= f, s.p[k].vy *= f, s.p[k].vz *= f;
   }
   for (std::size_t k = 0; k < n; ++k) {
-    s.t[k] = 0.0;
+    s.p[k].t = 0.0;
     s.last_collision[k] = -std::numeric_limits<double>::infinity();
-    s.counter[k] = 0;
+    s.p[k].counter = 0;
   }
   rng = vel_rng;  // the generator's state travels with checkpoints
 
@@ -145,8 +145,8 @@ void Simulation::Impl::initial_state() {
     throw InputError(fmt::format("{}: cells.height: the cell grid would have {} cells", scene.origin(), cells));
   grid.setup(n);
   for (std::size_t k = 0; k < n; ++k)
-    grid.insert(static_cast<std::int32_t>(k), grid.coord(0, s.x[k]), grid.coord(1, s.y[k]),
-                grid.coord(2, s.z[k]));
+    grid.insert(static_cast<std::int32_t>(k), grid.coord(0, s.p[k].x), grid.coord(1, s.p[k].y),
+                grid.coord(2, s.p[k].z));
 }
 
 }  // namespace lf::granular

@@ -110,10 +110,7 @@ void Simulation::Impl::schedule_all() {
   loc_kind.assign(n, EventKind::None);
   std::vector<double> times(n);
   for (std::size_t k = 0; k < n; ++k) predict_local(static_cast<std::int32_t>(k));
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto i = static_cast<std::int32_t>(k);
-    times[k] = predict(i, s.t[k], ev_kind[k], ev_partner[k], ev_count[k]);
-  }
+  for (std::size_t k = 0; k < n; ++k) times[k] = predict(static_cast<std::int32_t>(k), s.p[k].t);
   queue.init(n, times.data());
 }
 
@@ -133,133 +130,67 @@ void Simulation::Impl::predict_local(std::int32_t i) {
     return kNever;
   };
   if (box.x_boundary != XBoundary::Periodic) {
-    const double tau = wall_time(s.x[i], s.vx[i], box.lx);
-    if (s.t[i] + tau < best) best = s.t[i] + tau, kind = EventKind::WallX;
+    const double tau = wall_time(s.p[i].x, s.p[i].vx, box.lx);
+    if (s.p[i].t + tau < best) best = s.p[i].t + tau, kind = EventKind::WallX;
   }
   if (!box.y_periodic) {
-    const double tau = wall_time(s.y[i], s.vy[i], box.ly);
-    if (s.t[i] + tau < best) best = s.t[i] + tau, kind = EventKind::WallY;
+    const double tau = wall_time(s.p[i].y, s.p[i].vy, box.ly);
+    if (s.p[i].t + tau < best) best = s.p[i].t + tau, kind = EventKind::WallY;
   }
   if (box.has_floor()) {
-    const FloorHit h = drive->next_contact(s.t[i], s.z[i], s.vz[i], g);
+    const FloorHit h = drive->next_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g);
     if (h.t < best) best = h.t, kind = h.recheck ? EventKind::Recheck : EventKind::Floor;
   }
   loc_time[i] = best;
   loc_kind[i] = kind;
 }
 
-// Earliest event of sphere i, whose coordinates are at time tn (s.t[i] == tn).
-double Simulation::Impl::predict(std::int32_t i, double tn, EventKind& kind,
-                                 std::int32_t& partner, std::uint32_t& count) const {
+// Earliest event of sphere i, whose coordinates are at time tn (s.p[i].t == tn): its local
+// event, its next cell crossing or a pair contact; ties go to the local event, then to the
+// crossing, then to the pair with the smaller partner index.
+double Simulation::Impl::predict(std::int32_t i, double tn) {
   double best = loc_time[i];
-  kind = loc_kind[i];
-  partner = -1;
-  count = 0;
-  const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
-  const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
+  EventKind kind = loc_kind[i];
+  std::int32_t partner = -1;
+  const Sphere& me = s.p[i];
   const int ci[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
-
-  // cell crossings
-  {
-    const double pos[2] = {xi, yi};
-    const double vel[2] = {vxi, vyi};
-    for (int d = 0; d < 2; ++d) {
-      const double v = vel[d];
-      if (v > 0) {
-        const double hi = grid.face_hi(d, ci[d]);
-        if (hi != kInf) {
-          const double tau = std::max(0.0, (hi - pos[d]) / v);
-          if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d + 1;
-        }
-      } else if (v < 0) {
-        const double lo = grid.face_lo(d, ci[d]);
-        if (lo != -kInf) {
-          const double tau = std::max(0.0, (lo - pos[d]) / v);
-          if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d;
-        }
+  const double pos[2] = {me.x, me.y};
+  const double vel[2] = {me.vx, me.vy};
+  for (int d = 0; d < 2; ++d) {
+    const double v = vel[d];
+    if (v > 0) {
+      const double hi = grid.face_hi(d, ci[d]);
+      if (hi != kInf) {
+        const double tau = std::max(0.0, (hi - pos[d]) / v);
+        if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d + 1;
       }
-    }
-    const double hi = grid.face_hi(2, ci[2]);
-    if (hi != kInf) {
-      const double tau = entering_root(hi - zi, -vzi, 0.5 * g);
-      if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 5;
-    }
-    const double lo = grid.face_lo(2, ci[2]);
-    if (lo != -kInf) {
-      const double tau = entering_root(zi - lo, vzi, -0.5 * g);
-      if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 4;
-    }
-  }
-
-  // pairs in the 27 cells around; ties broken by the smaller partner index, so the result
-  // does not depend on the order of the cell lists
-  const bool px = grid.periodic[0], py = grid.periodic[1], pz = grid.periodic[2];
-  const double Lx = grid.length[0], Ly = grid.length[1], Lz = box.lz;
-  const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
-  const double hg = 0.5 * g;
-  double best_pair = best;
-  std::int32_t best_j = -1;
-  // neighbour cell coordinates, wrapped where periodic (-1: outside a wall)
-  int nb[3][3];
-  for (int d = 0; d < 3; ++d)
-    for (int o = 0; o < 3; ++o) {
-      int c = ci[d] + o - 1;
-      if (c < 0 || c >= grid.n[d]) c = grid.periodic[d] ? (c + grid.n[d]) % grid.n[d] : -1;
-      nb[d][o] = c;
-    }
-  const double* __restrict X = s.x.data();
-  const double* __restrict Y = s.y.data();
-  const double* __restrict Z = s.z.data();
-  const double* __restrict VX = s.vx.data();
-  const double* __restrict VY = s.vy.data();
-  const double* __restrict VZ = s.vz.data();
-  const double* __restrict TT = s.t.data();
-  const std::int32_t* __restrict NEXT = grid.next.data();
-  for (int oz = 0; oz < 3; ++oz) {
-    const int iz = nb[2][oz];
-    if (iz < 0) continue;
-    for (int oy = 0; oy < 3; ++oy) {
-      const int iy = nb[1][oy];
-      if (iy < 0) continue;
-      const int row = (iz * grid.n[1] + iy) * grid.n[0];
-      for (int ox = 0; ox < 3; ++ox) {
-        const int ix = nb[0][ox];
-        if (ix < 0) continue;
-        for (std::int32_t j = grid.head[row + ix]; j >= 0; j = NEXT[j]) {
-          if (j == i) continue;
-          const double dt = tn - TT[j];
-          double rx = xi - (X[j] + VX[j] * dt);
-          double ry = yi - (Y[j] + VY[j] * dt);
-          double rz = zi - (Z[j] + dt * (VZ[j] - hg * dt));
-          if (px) rx = rx > hx ? rx - Lx : (rx < -hx ? rx + Lx : rx);
-          if (py) ry = ry > hy ? ry - Ly : (ry < -hy ? ry + Ly : ry);
-          if (pz) rz = rz > hz ? rz - Lz : (rz < -hz ? rz + Lz : rz);
-          const double wx = vxi - VX[j], wy = vyi - VY[j], wz = vzi - (VZ[j] - g * dt);
-          const double b = rx * wx + ry * wy + rz * wz;
-          if (b >= 0.0) continue;
-          const double tau =
-              pair_contact(b, rx * rx + ry * ry + rz * rz, wx * wx + wy * wy + wz * wz);
-          const double tp = tn + tau;
-          if (tp < best_pair || (tp == best_pair && best_j >= 0 && j < best_j)) {
-            best_pair = tp;
-            best_j = j;
-          }
-        }
+    } else if (v < 0) {
+      const double lo = grid.face_lo(d, ci[d]);
+      if (lo != -kInf) {
+        const double tau = std::max(0.0, (lo - pos[d]) / v);
+        if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d;
       }
     }
   }
-  if (best_j >= 0 && best_pair < best) {
-    best = best_pair;
-    kind = EventKind::Pair;
-    partner = best_j;
-    count = s.counter[best_j];
+  const double hi = grid.face_hi(2, ci[2]);
+  if (hi != kInf) {
+    const double tau = entering_root(hi - me.z, -me.vz, 0.5 * g);
+    if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 5;
   }
+  const double lo = grid.face_lo(2, ci[2]);
+  if (lo != -kInf) {
+    const double tau = entering_root(me.z - lo, me.vz, -0.5 * g);
+    if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 4;
+  }
+  double pair_t;
+  std::int32_t pair_j;
+  scan_pairs(i, tn, best, pair_t, pair_j);
+  std::uint32_t count = 0;
+  if (pair_j >= 0) best = pair_t, kind = EventKind::Pair, partner = pair_j, count = s.p[pair_j].counter;
+  ev_kind[i] = kind;
+  ev_partner[i] = partner;
+  ev_count[i] = count;
   return best;
-}
-
-void Simulation::Impl::reschedule(std::int32_t i, double tn) {
-  const double te = predict(i, tn, ev_kind[i], ev_partner[i], ev_count[i]);
-  queue.update(i, te);
 }
 
 // ------------------------------------------------------------------------------------
@@ -276,21 +207,21 @@ double Simulation::Impl::restitution(std::int32_t i, std::int32_t j, double te, 
 void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
   s.advance(i, te);
   s.advance(j, te);
-  double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j], rz = s.z[i] - s.z[j];
+  double rx = s.p[i].x - s.p[j].x, ry = s.p[i].y - s.p[j].y, rz = s.p[i].z - s.p[j].z;
   if (grid.periodic[0]) rx -= grid.length[0] * std::round(rx / grid.length[0]);
   if (grid.periodic[1]) ry -= grid.length[1] * std::round(ry / grid.length[1]);
   if (grid.periodic[2]) rz -= box.lz * std::round(rz / box.lz);
   const double inv = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
   rx *= inv, ry *= inv, rz *= inv;
-  const double vn = (s.vx[i] - s.vx[j]) * rx + (s.vy[i] - s.vy[j]) * ry + (s.vz[i] - s.vz[j]) * rz;
+  const double vn = (s.p[i].vx - s.p[j].vx) * rx + (s.p[i].vy - s.p[j].vy) * ry + (s.p[i].vz - s.p[j].vz) * rz;
   if (vn < 0.0) {
     const double r = restitution(i, j, te, r_pair);
     const double f = 0.5 * (1.0 + r) * vn;
-    s.vx[i] -= f * rx, s.vy[i] -= f * ry, s.vz[i] -= f * rz;
-    s.vx[j] += f * rx, s.vy[j] += f * ry, s.vz[j] += f * rz;
+    s.p[i].vx -= f * rx, s.p[i].vy -= f * ry, s.p[i].vz -= f * rz;
+    s.p[j].vx += f * rx, s.p[j].vy += f * ry, s.p[j].vz += f * rz;
     dissipated += 0.25 * (1.0 - r * r) * vn * vn;
   }
-  ++s.counter[i], ++s.counter[j];
+  ++s.p[i].counter, ++s.p[j].counter;
   s.last_collision[i] = s.last_collision[j] = te;
   predict_local(i);
   predict_local(j);
@@ -301,15 +232,15 @@ void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
 void Simulation::Impl::collide_floor(std::int32_t i, double te) {
   s.advance(i, te);
   const double uf = drive->vz(te);
-  const double w = s.vz[i] - uf;
+  const double w = s.p[i].vz - uf;
   if (w < 0.0) {
     const double r = restitution(i, -1, te, r_floor);
     const double vnew = uf - r * w;
-    floor_work += (vnew - s.vz[i]) * uf;  // impulse x floor velocity
+    floor_work += (vnew - s.p[i].vz) * uf;  // impulse x floor velocity
     dissipated += 0.5 * (1.0 - r * r) * w * w;
-    s.vz[i] = vnew;
+    s.p[i].vz = vnew;
   }
-  ++s.counter[i];
+  ++s.p[i].counter;
   s.last_collision[i] = te;
   predict_local(i);
   reschedule(i, te);
@@ -317,8 +248,8 @@ void Simulation::Impl::collide_floor(std::int32_t i, double te) {
 
 void Simulation::Impl::collide_wall(std::int32_t i, int dim, double te) {
   s.advance(i, te);
-  double& v = dim == 0 ? s.vx[i] : s.vy[i];
-  const double pos = dim == 0 ? s.x[i] : s.y[i];
+  double& v = dim == 0 ? s.p[i].vx : s.p[i].vy;
+  const double pos = dim == 0 ? s.p[i].x : s.p[i].y;
   const double L = dim == 0 ? box.lx : box.ly;
   const bool approaching = pos < 0.5 * L ? v < 0.0 : v > 0.0;
   if (approaching) {
@@ -326,7 +257,7 @@ void Simulation::Impl::collide_wall(std::int32_t i, int dim, double te) {
     dissipated += 0.5 * (1.0 - r * r) * v * v;
     v = -r * v;
   }
-  ++s.counter[i];
+  ++s.p[i].counter;
   s.last_collision[i] = te;
   predict_local(i);
   reschedule(i, te);
@@ -340,10 +271,10 @@ void Simulation::Impl::cross_cell(std::int32_t i, double te) {
   int c[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
   c[d] += up ? 1 : -1;
   if (grid.periodic[d]) {
-    double* pos = d == 0 ? s.x.data() : d == 1 ? s.y.data() : s.z.data();
+    double& pos = d == 0 ? s.p[i].x : d == 1 ? s.p[i].y : s.p[i].z;
     const double L = d == 2 ? box.lz : grid.length[d];
-    if (c[d] == grid.n[d]) c[d] = 0, pos[i] -= L;
-    if (c[d] < 0) c[d] = grid.n[d] - 1, pos[i] += L;
+    if (c[d] == grid.n[d]) c[d] = 0, pos -= L;
+    if (c[d] < 0) c[d] = grid.n[d] - 1, pos += L;
   }
   grid.remove(i);
   grid.insert(i, c[0], c[1], c[2]);
@@ -355,7 +286,7 @@ void Simulation::Impl::process(std::int32_t i, double te) {
   const std::int32_t partner = kind == EventKind::Pair ? ev_partner[i] : -1;
   if (kind == EventKind::Pair) {
     const std::int32_t j = partner;
-    if (s.counter[j] != ev_count[i]) {  // the partner moved on: stale, predict again
+    if (s.p[j].counter != ev_count[i]) {  // the partner moved on: stale, predict again
       ++counts.invalid;
       s.advance(i, te);
       reschedule(i, te);
@@ -413,8 +344,8 @@ Sample Simulation::Impl::synchronise(double at) {
     sx[k] = s.x_at(k, at);
     sy[k] = s.y_at(k, at);
     sz[k] = s.z_at(k, at);
-    svx[k] = s.vx[k];
-    svy[k] = s.vy[k];
+    svx[k] = s.p[k].vx;
+    svy[k] = s.p[k].vy;
     svz[k] = s.vz_at(k, at);
   }
   Sample out;
@@ -562,7 +493,7 @@ EnergyBalance Simulation::energy() const {
   double ke = 0, pe = 0;
   for (std::size_t k = 0; k < s.size(); ++k) {
     const double vz = s.vz_at(k, m.t);
-    ke += s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + vz * vz;
+    ke += s.p[k].vx * s.p[k].vx + s.p[k].vy * s.p[k].vy + vz * vz;
     pe += s.z_at(k, m.t);
   }
   e.kinetic = 0.5 * ke;
@@ -580,8 +511,8 @@ double Simulation::kinetic_temperature() const {
   double mx = 0, my = 0, mz = 0, sq = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double vz = s.vz_at(k, m.t);
-    mx += s.vx[k], my += s.vy[k], mz += vz;
-    sq += s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + vz * vz;
+    mx += s.p[k].vx, my += s.p[k].vy, mz += vz;
+    sq += s.p[k].vx * s.p[k].vx + s.p[k].vy * s.p[k].vy + vz * vz;
   }
   const double dn = static_cast<double>(n);
   mx /= dn, my /= dn, mz /= dn;
@@ -603,7 +534,7 @@ void Simulation::check() const { impl_->check_all(impl_->t); }
 std::size_t Simulation::memory_bytes() const {
   const Impl& m = *impl_;
   const std::size_t n = m.s.size();
-  std::size_t b = n * (8 * sizeof(double) + sizeof(std::uint32_t));  // State
+  std::size_t b = n * (sizeof(Sphere) + sizeof(double));  // State
   b += m.grid.memory_bytes() + m.queue.memory_bytes();
   b += n * (sizeof(EventKind) * 2 + sizeof(std::int32_t) + sizeof(std::uint32_t) + sizeof(double));
   b += m.sx.capacity() * 6 * sizeof(double);

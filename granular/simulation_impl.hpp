@@ -71,9 +71,12 @@ struct Simulation::Impl {
   void initial_state();              // init.cpp
   void schedule_all();               // predictions for every sphere, calendar built
   void predict_local(std::int32_t i);
-  double predict(std::int32_t i, double tn, EventKind& kind, std::int32_t& partner,
-                 std::uint32_t& count) const;
-  void reschedule(std::int32_t i, double tn);
+  // earliest pair contact in the 27 cells around i before `cut` (pair_prediction.cpp)
+  void scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
+                  std::int32_t& best_j) const;
+  // earliest event of sphere i (local, cell crossing or pair), recorded in ev_*; its time
+  double predict(std::int32_t i, double tn);
+  void reschedule(std::int32_t i, double tn) { queue.update(i, predict(i, tn)); }
   void process(std::int32_t i, double te);
   void collide_pair(std::int32_t i, std::int32_t j, double te);
   void collide_floor(std::int32_t i, double te);

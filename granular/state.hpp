@@ -1,48 +1,65 @@
 #pragma once
-// Particle state, structure of arrays, with lazy updates: sphere k is at (x[k], y[k], z[k])
-// with velocity (vx[k], vy[k], vz[k]) at ITS OWN time t[k]; between events it flies
-// ballistically under gravity g (-z direction), so its position at a later time s is
+// Particle state with lazy updates: sphere k is at (x, y, z) with velocity (vx, vy, vz) at
+// ITS OWN time t (all in the record p[k]); between events it flies ballistically under
+// gravity g (-z direction), so its position at a later time s is
 //   x + vx (s - t),  y + vy (s - t),  z + vz (s - t) - g (s - t)^2 / 2,  vz - g (s - t).
-// Only the partners of an event are advanced; position_at() gives anyone's position now.
+// Only the partners of an event are advanced; x_at() etc. give anyone's position now.
+//
+// Layout: the fields the pair search reads for every candidate (coordinates, velocity, own
+// time, collision counter) are packed into one 64-byte, cache-line-aligned record, so a
+// candidate costs one cache line, not seven.
 #include <cstdint>
 #include <vector>
 
 namespace lf::granular {
 
+struct alignas(64) Sphere {
+  double x, y, z, vx, vy, vz;  // at the sphere's own time t
+  double t;                    // local time of the stored coordinates
+  std::uint32_t counter;       // collisions so far (event invalidation)
+  std::uint32_t spare;         // padding to 64 bytes
+};
+static_assert(sizeof(Sphere) == 64, "one cache line per sphere");
+
 struct State {
-  std::vector<double> x, y, z, vx, vy, vz;  // at the particle's own time t[k]
-  std::vector<double> t;                    // local time of the stored coordinates
-  std::vector<double> last_collision;       // time of the last collision (TC model)
-  std::vector<std::uint32_t> counter;       // collisions so far (event invalidation)
-  double g = 1.0;                           // gravity, along -z
+  std::vector<Sphere> p;               // hot per-sphere record
+  std::vector<double> last_collision;  // time of the last collision (TC model)
+  double g = 1.0;                      // gravity, along -z
 
-  std::size_t size() const { return x.size(); }
-  void resize(std::size_t n);
-
-  // Position/velocity of sphere k at time s >= t[k] (read-only; the state is not changed).
-  double x_at(std::size_t k, double s) const { return x[k] + vx[k] * (s - t[k]); }
-  double y_at(std::size_t k, double s) const { return y[k] + vy[k] * (s - t[k]); }
-  double z_at(std::size_t k, double s) const {
-    const double d = s - t[k];
-    return z[k] + d * (vz[k] - 0.5 * g * d);
+  std::size_t size() const { return p.size(); }
+  void resize(std::size_t n) {
+    p.assign(n, Sphere{0, 0, 0, 0, 0, 0, 0, 0, 0});
+    last_collision.assign(n, 0.0);
   }
-  double vz_at(std::size_t k, double s) const { return vz[k] - g * (s - t[k]); }
+
+  // One field of every sphere, in index order (checkpoints, tests): column(&Sphere::x).
+  template <class T>
+  std::vector<T> column(T Sphere::*field) const {
+    std::vector<T> out(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) out[k] = p[k].*field;
+    return out;
+  }
+
+  // Position/velocity of sphere k at time s >= t (read-only; the state is not changed).
+  double x_at(std::size_t k, double s) const { return p[k].x + p[k].vx * (s - p[k].t); }
+  double y_at(std::size_t k, double s) const { return p[k].y + p[k].vy * (s - p[k].t); }
+  double z_at(std::size_t k, double s) const {
+    const double d = s - p[k].t;
+    return p[k].z + d * (p[k].vz - 0.5 * g * d);
+  }
+  double vz_at(std::size_t k, double s) const { return p[k].vz - g * (s - p[k].t); }
 
   // Move sphere k's stored coordinates forward to time s (same trajectory).
   void advance(std::size_t k, double s) {
-    const double d = s - t[k];
+    Sphere& q = p[k];
+    const double d = s - q.t;
     if (d == 0.0) return;
-    x[k] += vx[k] * d;
-    y[k] += vy[k] * d;
-    z[k] += d * (vz[k] - 0.5 * g * d);
-    vz[k] -= g * d;
-    t[k] = s;
+    q.x += q.vx * d;
+    q.y += q.vy * d;
+    q.z += d * (q.vz - 0.5 * g * d);
+    q.vz -= g * d;
+    q.t = s;
   }
 };
-
-inline void State::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &t, &last_collision}) v->assign(n, 0.0);
-  counter.assign(n, 0);
-}
 
 }  // namespace lf::granular

@@ -20,14 +20,9 @@ Scene vibrated() {
 void expect_identical(const State& a, const State& b) {
   ASSERT_EQ(a.size(), b.size());
   const std::size_t bytes = a.size() * sizeof(double);
-  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), bytes), 0);
-  EXPECT_EQ(std::memcmp(a.y.data(), b.y.data(), bytes), 0);
-  EXPECT_EQ(std::memcmp(a.z.data(), b.z.data(), bytes), 0);
-  EXPECT_EQ(std::memcmp(a.vx.data(), b.vx.data(), bytes), 0);
-  EXPECT_EQ(std::memcmp(a.vy.data(), b.vy.data(), bytes), 0);
-  EXPECT_EQ(std::memcmp(a.vz.data(), b.vz.data(), bytes), 0);
-  EXPECT_EQ(std::memcmp(a.t.data(), b.t.data(), bytes), 0);
-  EXPECT_EQ(a.counter, b.counter);
+  for (auto f : {&Sphere::x, &Sphere::y, &Sphere::z, &Sphere::vx, &Sphere::vy, &Sphere::vz, &Sphere::t})
+    EXPECT_EQ(std::memcmp(a.column(f).data(), b.column(f).data(), bytes), 0);
+  EXPECT_EQ(a.column(&Sphere::counter), b.column(&Sphere::counter));
 }
 
 struct Heights : Observer {
@@ -85,7 +80,7 @@ TEST(Checkpoint, DifferentSeedsDifferentTrajectories) {
   Simulation b(test::scene({"box.lx=12.0", "box.x_boundary=\"dbc\"", "particles.layers=6.0", "run.seed=10"}));
   a.run_until(1.0);
   b.run_until(1.0);
-  EXPECT_NE(a.state().x, b.state().x);
+  EXPECT_NE(a.state().column(&Sphere::x), b.state().column(&Sphere::x));
 }
 
 }  // namespace

@@ -20,8 +20,8 @@ struct Bounces : Observer {
   void on_event(const EventInfo& e, const State& s) override {
     if (e.kind != EventKind::Floor) return;
     t.push_back(e.t);
-    z.push_back(s.z[e.i]);
-    vz.push_back(s.vz[e.i]);
+    z.push_back(s.p[e.i].z);
+    vz.push_back(s.p[e.i].vz);
   }
 };
 
