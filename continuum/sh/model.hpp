@@ -9,6 +9,10 @@
 
 namespace lf::sh {
 
+// out[j] = c w[j]^3 (in place allowed): the cubic term, out of line so that it can be
+// compiled for AVX2 as well (chosen at load time; the same bits, no FMA).
+void cube_times(const double* w, double* out, std::size_t n, double c);
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -35,8 +39,7 @@ class SwiftHohenberg final : public Model {
     return eps_ - d * d;
   }
   void nonlinear(const double* w, double* out, std::size_t n) const override {
-    const double g = g_;
-    for (std::size_t j = 0; j < n; ++j) out[j] = -g * w[j] * w[j] * w[j];
+    cube_times(w, out, n, -g_);
   }
   double noise_intensity() const override { return eta_; }
   double eps() const { return eps_; }

@@ -23,16 +23,22 @@ namespace lf::sh {
 
 class Noise {
  public:
-  Noise(const Scheme& scheme, const Semilinear& p);
+  // The deviates come from `stream` (the solver passes Rng(seed, 0)), one ziggurat draw
+  // per real component in mode order: reproducible bit for bit for a given seed.
+  Noise(const Scheme& scheme, const Semilinear& p, Rng stream);
   // Intensity q_m of one real component of mode m (0 for the imaginary part of m = 0, N/2).
   static double intensity(const Grid& g, double eta_prime, std::size_t m);
   const std::vector<double>& amplitude() const { return s_; }
   bool active() const { return active_; }
-  void apply(cplx* w, Rng& rng) const;
+  // w^_m += s_m (xi_re + i xi_im) on every mode (xi_im = 0 for m = 0, N/2); allocates nothing.
+  void apply(cplx* w);
 
  private:
-  std::vector<double> s_;
+  std::vector<double> s_;   // s_m, the amplitude of each real component
+  std::vector<double> s2_;  // per real component (re, im interleaved), for one flat loop
+  std::vector<double> xi_;  // one step's deviates, (re, im) per mode; im = 0 for m = 0, N/2
   bool active_ = false;
+  Rng rng_;
   Ziggurat normal_;
 };
 

@@ -6,6 +6,7 @@
 // Rng::normal(): the noise of a step needs N of them, as many as its FFTs cost.
 // Deterministic given the Rng state.
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -21,19 +22,28 @@ class Ziggurat {
   double operator()(Rng& g) const {
     for (;;) {
       const std::uint64_t bits = g.next();
-      const unsigned i = static_cast<unsigned>(bits & 0xffu);
-      // u uniform in [-1, 1) from the top 52 bits
-      const double u = static_cast<double>(static_cast<std::int64_t>(bits >> 12) - (1ll << 51)) * 0x1.0p-51;
+      const unsigned i = layer(bits);
+      const double u = abscissa(bits);
       const double x = u * x_[i];
       if (std::abs(x) < x_[i + 1]) return x;
       if (i == 0) return tail(g, u);
-      if (f_[i + 1] + (f_[i] - f_[i + 1]) * g.uniform() < std::exp(-0.5 * x * x)) return x;
+      if (wedge(i, x, g)) return x;
     }
+  }
+  // Layer (low 8 bits) and u uniform in [-1, 1) (top 52 bits) of one 64-bit word.
+  static unsigned layer(std::uint64_t bits) { return static_cast<unsigned>(bits & 0xffu); }
+  // u = 2^-51 (bits >> 12) - 1, computed as 2 d - 3 with d in [1, 2) the 52 bits put under
+  // the exponent of 1.0: exactly the same value, without an int -> double conversion.
+  static double abscissa(std::uint64_t bits) {
+    return 2.0 * std::bit_cast<double>((bits >> 12) | 0x3ff0000000000000ull) - 3.0;
   }
 
   const std::array<double, 257>& x_table() const { return x_; }
 
  private:
+  bool wedge(unsigned i, double x, Rng& g) const {
+    return f_[i + 1] + (f_[i] - f_[i + 1]) * g.uniform() < std::exp(-0.5 * x * x);
+  }
   static double tail(Rng& g, double u) {
     double x, y;
     do {

@@ -19,14 +19,18 @@ Semilinear::Semilinear(const Model& model, const Grid& grid, Dealias dealias, Pl
 }
 
 void Semilinear::nonlinear(const cplx* in, cplx* out) {
-  const std::size_t m = modes(), n = grid_.N;
+  const std::size_t m = modes();
   cplx* s = spectral_.spec();
   std::memcpy(static_cast<void*>(s), in, sizeof(cplx) * m);
-  spectral_.backward();
-  model_.nonlinear(spectral_.real(), spectral_.real(), n);
-  spectral_.forward_unscaled();  // the 1/N is folded into the mask
+  nonlinear_stage();  // the 1/N is folded into the mask
   const double* mk = mask_over_n_.data();
   for (std::size_t i = 0; i < m; ++i) out[i] = mk[i] * s[i];
+}
+
+void Semilinear::nonlinear_stage() {
+  spectral_.backward();
+  model_.nonlinear(spectral_.real(), spectral_.real(), grid_.N);
+  spectral_.forward_unscaled();
 }
 
 void Semilinear::rhs(const cplx* in, cplx* out) {

@@ -23,6 +23,8 @@ class Semilinear {
   std::size_t modes() const { return lambda_.size(); }
   const std::vector<double>& lambda() const { return lambda_; }
   const std::vector<double>& mask() const { return mask_; }
+  // mask_m / N: what the unscaled transform of nonlinear_stage() must be multiplied by.
+  const std::vector<double>& mask_over_n() const { return mask_over_n_; }
   double max_abs_lambda() const { return max_abs_lambda_; }
   Spectral& spectral() { return spectral_; }
 
@@ -30,6 +32,16 @@ class Semilinear {
   void nonlinear(const cplx* in, cplx* out);
   // out = lambda * in + nonlinear(in). in and out must not alias.
   void rhs(const cplx* in, cplx* out);
+
+  // The same evaluation without the copies and the mask pass, for schemes that fuse them
+  // into their own stage loops (ETD1, ETDRK4): the caller writes the stage vector straight
+  // into stage() (FFTW's input buffer), and after nonlinear_stage() reads there
+  //   stage()_m = N * FFT[ N( IFFT[stage] ) ]_m   (unscaled, unmasked),
+  // so that mask_over_n()_m * stage()_m is nonlinear()'s output; schemes fold that factor
+  // into their coefficient tables. Saves a memcpy and a pass over the spectrum per
+  // evaluation, which at N ~ 512 is not small next to the two FFTs.
+  cplx* stage() { return spectral_.spec(); }
+  void nonlinear_stage();
 
  private:
   const Model& model_;

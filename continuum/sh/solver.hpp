@@ -56,7 +56,6 @@ class Solver {
   Semilinear problem_;
   std::unique_ptr<Scheme> scheme_;
   Noise noise_;
-  Rng rng_;
   std::uint64_t seed_;
   std::vector<cplx> w_;
   std::uint64_t steps_ = 0;
