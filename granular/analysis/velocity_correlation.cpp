@@ -102,11 +102,10 @@ CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const
   double c0 = 0, c1 = 0, cov11 = 0;
   const auto line = [&] {
     double cov00, cov01, sumsq;
-    std::vector<double> x(tau.begin() + static_cast<std::ptrdiff_t>(lo), tau.begin() + static_cast<std::ptrdiff_t>(hi));
     std::vector<double> y;
     for (std::size_t i = lo; i < hi; ++i) y.push_back(std::log(F[i]));
     // gsl_fit_linear estimates the covariance from the scatter about the line.
-    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    gsl_fit_linear(tau.data() + lo, 1, y.data(), 1, y.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
   };
   if (lo >= F.size() || hi < lo + 3) return fit;
   line();
