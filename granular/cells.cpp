@@ -6,7 +6,8 @@
 namespace lf::granular {
 
 void CellGrid::setup(std::size_t n_spheres) {
-  head.assign(static_cast<std::size_t>(n[0]) * n[1] * n[2], -1);
+  head.assign(static_cast<std::size_t>(n[0]) * n[1] * n[2], Head{});
+  more.assign(head.size(), 0);
   next_buf.assign(n_spheres + 1, -1);
   prev.assign(n_spheres, -1);
   for (auto& v : c) v.assign(n_spheres, 0);
@@ -24,27 +25,33 @@ void CellGrid::insert(std::int32_t k, int ix, int iy, int iz) {
   c[1][k] = iy;
   c[2][k] = iz;
   const int id = cell_id(ix, iy, iz);
-  const std::int32_t h = head[id];
+  const std::int32_t h = head[id].first;
   std::int32_t* next = this->next();
   next[k] = h;
   prev[k] = -1;
   if (h >= 0) prev[h] = k;
-  head[id] = k;
+  more[id] = head[id].second >= 0;
+  head[id] = Head{k, h};
 }
 
 void CellGrid::remove(std::int32_t k) {
   std::int32_t* next = this->next();
   const std::int32_t p = prev[k], nx = next[k];
+  const int id = cell_of(k);
   if (p >= 0)
     next[p] = nx;
   else
-    head[cell_of(k)] = nx;
+    head[id].first = nx;
   if (nx >= 0) prev[nx] = p;
   next[k] = prev[k] = -1;
+  // next()[-1] == -1: an empty or one-member cell gets -1 without a branch
+  const std::int32_t f = head[id].first;
+  head[id].second = next[f];
+  more[id] = next[head[id].second] >= 0;
 }
 
 std::size_t CellGrid::memory_bytes() const {
-  return head.size() * sizeof(std::int32_t) +
+  return head.size() * (sizeof(Head) + sizeof(std::uint8_t)) +
          (next_buf.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
 }
 

@@ -19,7 +19,14 @@ struct CellGrid {
   std::array<double, 3> length{1, 1, 1};  // box length (periodic dims)
   std::array<bool, 3> periodic{false, false, false};
 
-  std::vector<std::int32_t> head;   // per cell: first sphere, -1 if empty
+  // Per cell: its first two spheres (-1 where fewer), read by the pair scan in one load
+  // instead of a chain of dependent ones, and whether it holds a third (then the rest is
+  // the list from second's next).
+  struct Head {
+    std::int32_t first = -1, second = -1;
+  };
+  std::vector<Head> head;
+  std::vector<std::uint8_t> more;
   // per sphere k, at [k + 1]: next sphere in its cell, -1; [0] = -1 so that "the next of
   // none" is none (the pair scan walks two steps of a list without branching)
   std::vector<std::int32_t> next_buf;
@@ -35,6 +42,11 @@ struct CellGrid {
   int coord(int d, double pos) const;
   void insert(std::int32_t k, int ix, int iy, int iz);
   void remove(std::int32_t k);
+  // Walk a cell's list (tests, checks): f(sphere) for each member.
+  template <class F>
+  void for_each_in(int id, F&& f) const {
+    for (std::int32_t j = head[id].first; j >= 0; j = next()[j]) f(j);
+  }
   // Lower and upper face of sphere k's cell along d (+-inf for the open ends).
   double face_lo(int d, int i) const {
     if (i == 0 && !periodic[d]) return -std::numeric_limits<double>::infinity();

@@ -48,7 +48,7 @@ void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
             cc[d] = (cc[d] + grid.n[d]) % grid.n[d];
           }
         if (skip) continue;
-        for (std::int32_t j = grid.head[grid.cell_id(cc[0], cc[1], cc[2])]; j >= 0; j = grid.next()[j]) {
+        for (std::int32_t j = grid.head[grid.cell_id(cc[0], cc[1], cc[2])].first; j >= 0; j = grid.next()[j]) {
           if (j == i) continue;
           double r[3] = {xi - s.x_at(j, at), yi - s.y_at(j, at), zi - s.z_at(j, at)};
           const double L[3] = {grid.length[0], grid.length[1], box.lz};

@@ -27,6 +27,19 @@ class Drive {
   virtual double z_min() const = 0;  // inf of z_f
   // First contact at a time >= t0 (the sphere is at or above the floor at t0).
   virtual FloorHit next_contact(double t0, double z0, double vz0, double g) const = 0;
+  // The same, or, for a sphere above the band [z_min, z_max] + 1/2 that the floor sweeps, a
+  // recheck at its entry into the band: a sphere in the bed collides many times before it
+  // can reach the floor, and the band entry is one square root where the search walks
+  // half periods. Drives whose search is one root (the static floor) search at once.
+  FloorHit bound_contact(double t0, double z0, double vz0, double g) const {
+    if (!search_walks()) return next_contact(t0, z0, vz0, g);
+    const double ts = band_entry(t0, z0, vz0, g, z_max());
+    if (ts == kNever) return {};
+    if (ts > t0) return {ts, true};
+    return next_contact(t0, z0, vz0, g);
+  }
+  // Whether next_contact() costs more than the band entry (see bound_contact()).
+  virtual bool search_walks() const { return true; }
 
  protected:
   // Time >= t0 at which the sphere descends to z_f + 1/2 could first be z_max: contacts
@@ -50,6 +63,7 @@ class StaticFloor final : public Drive {
     const double tau = entering_root(z0 - 0.5, vz0, -0.5 * g);
     return {tau == kNever ? kNever : t0 + tau, false};
   }
+  bool search_walks() const override { return false; }
 };
 
 // Two parabolas per period T = 2 pi / omega: on half period k (t in [k T/2, (k+1) T/2]),

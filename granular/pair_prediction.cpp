@@ -7,10 +7,16 @@
 // as with the plain loop over the lists that this replaces.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <string_view>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__)
+#include <immintrin.h>
+#define LF_PAIR_AVX2 1
 #endif
 
 #include "granular/roots.hpp"
@@ -41,16 +47,167 @@ inline double contact_time_or_never(double tn, double bb, double c, double disc)
 #endif
 }
 
+// What the candidate test needs of the scanning sphere and the box.
+struct ScanFrame {
+  Sphere me;
+  double tn, g, hg;
+  bool px, py, pz;
+  double Lx, Ly, Lz, hx, hy, hz;
+};
+
+// The earliest of the candidates, by (time, index): better() is the lexicographic order,
+// with "nothing yet" (bj < 0) after everything at the same time.
+inline bool better(double tp, std::int32_t j, double bt, std::int32_t bj) {
+  return tp < bt || (tp == bt && bj >= 0 && j < bj);
+}
+
+// The plain loop: one candidate at a time.
+void test_scalar(const Sphere* __restrict P, const std::int32_t* cand, int nc,
+                 const ScanFrame& f, double& best_t, std::int32_t& best_j) {
+  const Sphere& me = f.me;
+  double bt = best_t;
+  std::int32_t bj = best_j;
+  for (int q = 0; q < nc; ++q) {
+    const std::int32_t j = cand[q];
+    const Sphere& o = P[j];
+    const double dt = f.tn - o.t;
+    double rx = me.x - (o.x + o.vx * dt);
+    double ry = me.y - (o.y + o.vy * dt);
+    double rz = me.z - (o.z + dt * (o.vz - f.hg * dt));
+    if (f.px) rx = rx > f.hx ? rx - f.Lx : (rx < -f.hx ? rx + f.Lx : rx);
+    if (f.py) ry = ry > f.hy ? ry - f.Ly : (ry < -f.hy ? ry + f.Ly : ry);
+    if (f.pz) rz = rz > f.hz ? rz - f.Lz : (rz < -f.hz ? rz + f.Lz : rz);
+    const double wx = me.vx - o.vx, wy = me.vy - o.vy, wz = me.vz - (o.vz - f.g * dt);
+    const double bb = rx * wx + ry * wy + rz * wz;
+    const double c = rx * rx + ry * ry + rz * rz - 1.0;
+    const double disc = bb * bb - (wx * wx + wy * wy + wz * wz) * c;
+    const double tp = contact_time_or_never(f.tn, bb, c, disc);
+    const bool b = better(tp, j, bt, bj);
+    bt = b ? tp : bt;
+    bj = b ? j : bj;
+  }
+  best_t = bt;
+  best_j = bj;
+}
+
+#if defined(LF_PAIR_AVX2)
+// Minimum image along a periodic dimension: the scalar rule r > h ? r - L : r < -h ? r + L : r.
+__attribute__((target("avx2"))) inline __m256d wrap_avx2(__m256d r, double h, double L) {
+  const __m256d H = _mm256_set1_pd(h), LL = _mm256_set1_pd(L);
+  const __m256d up = _mm256_cmp_pd(r, H, _CMP_GT_OQ);
+  const __m256d dn = _mm256_cmp_pd(r, _mm256_sub_pd(_mm256_setzero_pd(), H), _CMP_LT_OQ);
+  const __m256d lo = _mm256_blendv_pd(r, _mm256_add_pd(r, LL), dn);
+  return _mm256_blendv_pd(lo, _mm256_sub_pd(r, LL), up);
+}
+
+// Four candidates at a time, each lane keeping its own earliest (no chain of dependent
+// compares from one candidate to the next); the lanes are merged by better() at the end,
+// so the result is the one of test_scalar. Every operation is the scalar one, in the same
+// order, without FMA (not enabled here): each lane's contact time is the same double.
+// The records (64 B each) are loaded as two 4 x 4 blocks and transposed.
+__attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
+                                               const std::int32_t* cand, int nc,
+                                               const ScanFrame& f, double& best_t,
+                                               std::int32_t& best_j) {
+  const Sphere& me = f.me;
+  const __m256d tn = _mm256_set1_pd(f.tn), hg = _mm256_set1_pd(f.hg), g = _mm256_set1_pd(f.g);
+  const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
+  const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy),
+                mvz = _mm256_set1_pd(me.vz);
+  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd(),
+                never = _mm256_set1_pd(kNever);
+  __m256d bt = _mm256_set1_pd(best_t);
+  __m256d bj = _mm256_set1_pd(static_cast<double>(best_j));  // indices are exact doubles
+  for (int q = 0; q < nc; q += 4) {
+    // a short last group is padded with the first candidate (a repeat cannot change the
+    // earliest)
+    const std::int32_t j0 = cand[q];
+    const std::int32_t j1 = q + 1 < nc ? cand[q + 1] : j0;
+    const std::int32_t j2 = q + 2 < nc ? cand[q + 2] : j0;
+    const std::int32_t j3 = q + 3 < nc ? cand[q + 3] : j0;
+    const __m256d a0 = _mm256_load_pd(&P[j0].x), a1 = _mm256_load_pd(&P[j1].x);
+    const __m256d a2 = _mm256_load_pd(&P[j2].x), a3 = _mm256_load_pd(&P[j3].x);
+    const __m256d b0 = _mm256_load_pd(&P[j0].vy), b1 = _mm256_load_pd(&P[j1].vy);
+    const __m256d b2 = _mm256_load_pd(&P[j2].vy), b3 = _mm256_load_pd(&P[j3].vy);
+    const __m256d s0 = _mm256_unpacklo_pd(a0, a1), s1 = _mm256_unpackhi_pd(a0, a1);
+    const __m256d s2 = _mm256_unpacklo_pd(a2, a3), s3 = _mm256_unpackhi_pd(a2, a3);
+    const __m256d ox = _mm256_permute2f128_pd(s0, s2, 0x20);
+    const __m256d oz = _mm256_permute2f128_pd(s0, s2, 0x31);
+    const __m256d oy = _mm256_permute2f128_pd(s1, s3, 0x20);
+    const __m256d ovx = _mm256_permute2f128_pd(s1, s3, 0x31);
+    const __m256d u0 = _mm256_unpacklo_pd(b0, b1), u1 = _mm256_unpackhi_pd(b0, b1);
+    const __m256d u2 = _mm256_unpacklo_pd(b2, b3), u3 = _mm256_unpackhi_pd(b2, b3);
+    const __m256d ovy = _mm256_permute2f128_pd(u0, u2, 0x20);
+    const __m256d ot = _mm256_permute2f128_pd(u0, u2, 0x31);
+    const __m256d ovz = _mm256_permute2f128_pd(u1, u3, 0x20);
+
+    const __m256d dt = _mm256_sub_pd(tn, ot);
+    __m256d rx = _mm256_sub_pd(mx, _mm256_add_pd(ox, _mm256_mul_pd(ovx, dt)));
+    __m256d ry = _mm256_sub_pd(my, _mm256_add_pd(oy, _mm256_mul_pd(ovy, dt)));
+    __m256d rz = _mm256_sub_pd(
+        mz, _mm256_add_pd(oz, _mm256_mul_pd(dt, _mm256_sub_pd(ovz, _mm256_mul_pd(hg, dt)))));
+    if (f.px) rx = wrap_avx2(rx, f.hx, f.Lx);
+    if (f.py) ry = wrap_avx2(ry, f.hy, f.Ly);
+    if (f.pz) rz = wrap_avx2(rz, f.hz, f.Lz);
+    const __m256d wx = _mm256_sub_pd(mvx, ovx), wy = _mm256_sub_pd(mvy, ovy);
+    const __m256d wz = _mm256_sub_pd(mvz, _mm256_sub_pd(ovz, _mm256_mul_pd(g, dt)));
+    const __m256d bb = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(rx, wx), _mm256_mul_pd(ry, wy)), _mm256_mul_pd(rz, wz));
+    const __m256d c = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)),
+                      _mm256_mul_pd(rz, rz)),
+        one);
+    const __m256d w2 = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(wx, wx), _mm256_mul_pd(wy, wy)), _mm256_mul_pd(wz, wz));
+    const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(bb, bb), _mm256_mul_pd(w2, c));
+    // contact_time_or_never(): max(disc, 0) and max(c, 0) with maxsd's operand order
+    const __m256d root = _mm256_sqrt_pd(_mm256_max_pd(disc, zero));
+    const __m256d cp = _mm256_max_pd(c, zero);
+    const __m256d t = _mm256_add_pd(tn, _mm256_div_pd(cp, _mm256_sub_pd(root, bb)));
+    const __m256d hit =
+        _mm256_and_pd(_mm256_cmp_pd(bb, zero, _CMP_LT_OQ), _mm256_cmp_pd(disc, zero, _CMP_GE_OQ));
+    const __m256d tp = _mm256_blendv_pd(never, t, hit);
+
+    const __m256d jj = _mm256_cvtepi32_pd(_mm_set_epi32(j3, j2, j1, j0));
+    const __m256d tie = _mm256_and_pd(
+        _mm256_cmp_pd(tp, bt, _CMP_EQ_OQ),
+        _mm256_and_pd(_mm256_cmp_pd(bj, zero, _CMP_GE_OQ), _mm256_cmp_pd(jj, bj, _CMP_LT_OQ)));
+    const __m256d win = _mm256_or_pd(_mm256_cmp_pd(tp, bt, _CMP_LT_OQ), tie);
+    bt = _mm256_blendv_pd(bt, tp, win);
+    bj = _mm256_blendv_pd(bj, jj, win);
+  }
+  alignas(32) double lt[4], lj[4];
+  _mm256_store_pd(lt, bt);
+  _mm256_store_pd(lj, bj);
+  double rt = best_t;
+  std::int32_t rj = best_j;
+  for (int l = 0; l < 4; ++l) {
+    const auto j = static_cast<std::int32_t>(lj[l]);
+    if (j >= 0 && better(lt[l], j, rt, rj)) rt = lt[l], rj = j;
+  }
+  best_t = rt;
+  best_j = rj;
+}
+
+// LF_PAIR_SCAN=scalar forces the plain loop (tests/cli/granular_simd.sh checks that both
+// give the same trajectory, bit for bit).
+const bool kHaveAvx2 = [] {
+  const char* e = std::getenv("LF_PAIR_SCAN");
+  return __builtin_cpu_supports("avx2") && !(e && std::string_view(e) == "scalar");
+}();
+#endif
+
 }  // namespace
 
 void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
                                   std::int32_t& best_j) const {
   const Sphere* __restrict P = s.p.data();
-  const Sphere me = P[i];
-  const bool px = grid.periodic[0], py = grid.periodic[1], pz = grid.periodic[2];
-  const double Lx = grid.length[0], Ly = grid.length[1], Lz = box.lz;
-  const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
-  const double hg = 0.5 * g;
+  ScanFrame f;
+  f.me = P[i];
+  f.tn = tn, f.g = g, f.hg = 0.5 * g;
+  f.px = grid.periodic[0], f.py = grid.periodic[1], f.pz = grid.periodic[2];
+  f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
+  f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
   // neighbour cell coordinates per dimension, wrapped where periodic (walls: dropped)
   int nb[3][3], nn[3];
   for (int d = 0; d < 3; ++d) {
@@ -74,38 +231,29 @@ void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double&
   double bt = cut;  // pairs at or after the sphere's other events do not count
   std::int32_t bj = -1;
   auto test = [&] {
-    for (int q = 0; q < nc; ++q) {
-      const std::int32_t j = cand[q];
-      const Sphere& o = P[j];
-      const double dt = tn - o.t;
-      double rx = me.x - (o.x + o.vx * dt);
-      double ry = me.y - (o.y + o.vy * dt);
-      double rz = me.z - (o.z + dt * (o.vz - hg * dt));
-      if (px) rx = rx > hx ? rx - Lx : (rx < -hx ? rx + Lx : rx);
-      if (py) ry = ry > hy ? ry - Ly : (ry < -hy ? ry + Ly : ry);
-      if (pz) rz = rz > hz ? rz - Lz : (rz < -hz ? rz + Lz : rz);
-      const double wx = me.vx - o.vx, wy = me.vy - o.vy, wz = me.vz - (o.vz - g * dt);
-      const double bb = rx * wx + ry * wy + rz * wz;
-      const double c = rx * rx + ry * ry + rz * rz - 1.0;
-      const double disc = bb * bb - (wx * wx + wy * wy + wz * wz) * c;
-      const double tp = contact_time_or_never(tn, bb, c, disc);
-      const bool better = tp < bt || (tp == bt && bj >= 0 && j < bj);
-      bt = better ? tp : bt;
-      bj = better ? j : bj;
+#if defined(LF_PAIR_AVX2)
+    if (kHaveAvx2) {
+      if (nc > 0) test_avx2(P, cand, nc, f, bt, bj);
+      nc = 0;
+      return;
     }
+#endif
+    test_scalar(P, cand, nc, f, bt, bj);
     nc = 0;
   };
-  // The lists are walked two steps ahead without branching (next()[-1] == -1; a step to
-  // "none" or to i itself is stored but not counted): most cells hold 0-2 spheres, so the
-  // loop below rarely takes its data-dependent branch.
-  const std::int32_t* __restrict head = grid.head.data();
+  // Each cell's first two spheres come in one load (CellGrid::Head; -1 where fewer), stored
+  // without branching (a "none" or i itself is stored but not counted); only a cell with a
+  // third (rare: most hold 0-2) walks its list on from there.
+  const CellGrid::Head* __restrict head = grid.head.data();
+  const std::uint8_t* __restrict more = grid.more.data();
   const std::int32_t* __restrict next = grid.next();
   for (int a = 0; a < nn[2]; ++a) {
     for (int b = 0; b < nn[1]; ++b) {
       const int row = (nb[2][a] * grid.n[1] + nb[1][b]) * grid.n[0];
       for (int c = 0; c < nn[0]; ++c) {
-        const std::int32_t j0 = head[row + nb[0][c]];
-        const std::int32_t j1 = next[j0];
+        const int id = row + nb[0][c];
+        const CellGrid::Head h = head[id];
+        const std::int32_t j0 = h.first, j1 = h.second;
         // ask for the records early (the wide bed's records do not fit the L2 cache)
         __builtin_prefetch(P + std::max(j0, 0));
         __builtin_prefetch(P + std::max(j1, 0));
@@ -113,10 +261,12 @@ void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double&
         nc += (j0 >= 0) & (j0 != i);
         cand[nc] = j1;
         nc += (j1 >= 0) & (j1 != i);
-        for (std::int32_t j = next[j1]; j >= 0; j = next[j]) {
-          cand[nc] = j;
-          nc += j != i;
-          if (nc > kBatch - 3) test();
+        if (more[id]) {
+          for (std::int32_t j = next[j1]; j >= 0; j = next[j]) {
+            cand[nc] = j;
+            nc += j != i;
+            if (nc > kBatch - 3) test();
+          }
         }
         if (nc > kBatch - 3) test();
       }

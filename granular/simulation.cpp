@@ -119,8 +119,10 @@ void Simulation::Impl::schedule_all() {
 // ------------------------------------------------------------------------------------
 
 // Floor, wall and recheck events depend on the sphere's trajectory only: computed once per
-// trajectory (after each collision of the sphere), reused across cell crossings.
-void Simulation::Impl::predict_local(std::int32_t i) {
+// trajectory (after each collision of the sphere), reused across cell crossings. Above the
+// band the floor sweeps, the floor contact is bounded by a recheck at the band entry
+// (Drive::bound_contact); the recheck event searches it in full.
+void Simulation::Impl::predict_local(std::int32_t i, bool full) {
   double best = kInf;
   EventKind kind = EventKind::None;
   // Time until a sphere at `pos` moving at `v` touches a wall at 0 or `length` (radius 1/2).
@@ -138,7 +140,8 @@ void Simulation::Impl::predict_local(std::int32_t i) {
     if (s.p[i].t + tau < best) best = s.p[i].t + tau, kind = EventKind::WallY;
   }
   if (box.has_floor()) {
-    const FloorHit h = drive->next_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g);
+    const FloorHit h = full ? drive->next_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g)
+                            : drive->bound_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g);
     if (h.t < best) best = h.t, kind = h.recheck ? EventKind::Recheck : EventKind::Floor;
   }
   loc_time[i] = best;
@@ -303,7 +306,7 @@ void Simulation::Impl::process(std::int32_t i, double te) {
     cross_cell(i, te);
   } else if (kind == EventKind::Recheck) {
     s.advance(i, te);
-    predict_local(i);
+    predict_local(i, true);
     reschedule(i, te);
   } else {
     return;

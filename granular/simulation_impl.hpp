@@ -70,7 +70,8 @@ struct Simulation::Impl {
   void configure();                  // box, drive, grid geometry from the scene
   void initial_state();              // init.cpp
   void schedule_all();               // predictions for every sphere, calendar built
-  void predict_local(std::int32_t i);
+  // full: search the floor contact now (a recheck), not only bound it by the band entry
+  void predict_local(std::int32_t i, bool full = false);
   // earliest pair contact in the 27 cells around i before `cut` (pair_prediction.cpp)
   void scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
                   std::int32_t& best_j) const;

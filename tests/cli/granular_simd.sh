@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The pair scan's AVX2 path and its plain loop (LF_PAIR_SCAN=scalar) give the same
+# trajectory bit for bit: same event counts and the same final state, on the vibrated bed
+# with walls, with a periodic x boundary, and on the periodic gas (minimum image in x, y, z).
+# Skipped where the CPU has no AVX2 (then both runs take the plain loop).
+# usage: bash granular_simd.sh PATH/TO/leidenfrost SOURCE_DIR
+set -euo pipefail
+LF=$1
+SRC=$2
+PY=/usr/bin/python3
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+grep -qw avx2 /proc/cpuinfo || { echo "no AVX2 on this CPU: nothing to compare"; exit 0; }
+
+run_pair() {  # name scene duration [--set ...]
+  local name=$1 scene=$2 dur=$3
+  shift 3
+  "$LF" granular run "$scene" "$@" --duration "$dur" --quiet --out "$W/$name.simd" > /dev/null
+  LF_PAIR_SCAN=scalar "$LF" granular run "$scene" "$@" --duration "$dur" --quiet \
+    --out "$W/$name.scalar" > /dev/null
+  $PY - "$W/$name.simd/RUN.h5" "$W/$name.scalar/RUN.h5" "$name" <<'PYEOF'
+import sys, h5py, numpy as np
+a, b, name = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r"), sys.argv[3]
+for k in ["x", "y", "z", "vx", "vy", "vz"]:
+    u, v = a["final"][k][()], b["final"][k][()]
+    assert np.array_equal(u, v), f"{name}: final {k} differs (max {np.max(np.abs(u - v))})"
+ea = {k: int(a["events"][k][()]) for k in a["events"]} if "events" in a else None
+eb = {k: int(b["events"][k][()]) for k in b["events"]} if "events" in b else None
+assert ea == eb, f"{name}: event counts differ: {ea} vs {eb}"
+print(f"{name}: identical ({len(a['final']['x'])} spheres)")
+PYEOF
+}
+
+SMALL=(--set box.lx=10.0 --set particles.layers=6.0)
+run_pair ebc "$SRC/configs/granular/narrow_ebc.toml" 10 "${SMALL[@]}"
+run_pair pbc "$SRC/configs/granular/narrow_pbc.toml" 10 "${SMALL[@]}"
+run_pair gas "$SRC/configs/validation/elastic_gas_phi03.toml" 3 --set particles.n=1000
+echo "granular_simd: ok"
