@@ -40,11 +40,13 @@ for spec in args.sweep:
     ax[2].errorbar(w, s["S_m"][o], s["S_m_err"][o], fmt="o-", ms=4, label=label)
     ax[3].errorbar(w, s["A_c_mean"][o], s["A_c_err"][o], fmt="o-", ms=4, label=label)
 ax[0].axhline(1.0, color="gray", lw=3, alpha=0.5, label=r"$\langle C\rangle = A\omega$")
+all_w = np.concatenate([read_summary(spec.rsplit("=", 1)[1])["omega"] for spec in args.sweep] or [[30.0, 40.0]])
+ticks = [t for t in [25, 30, 35, 40, 50, 60, 80, 100, 120] if all_w.min() * 0.95 <= t <= all_w.max() * 1.05]
 for a in ax:
     a.axvline(33.4, ls="--", color="k", lw=0.8)
     a.set_xlabel(r"$\omega$")
     a.set_xscale("log")
-    a.set_xticks([25, 30, 40, 50, 60, 80, 100, 120])
+    a.set_xticks(ticks)
     a.get_xaxis().set_major_formatter(matplotlib.ticker.ScalarFormatter())
     a.minorticks_off()
 ax[0].set_yscale("log"); ax[0].set_ylabel(r"$C^* = \langle C\rangle_t / A\omega$")
@@ -52,7 +54,7 @@ ax[1].set_yscale("log"); ax[1].set_ylabel(r"$\omega\,\tau_v$")
 ax[2].set_yscale("log"); ax[2].set_ylabel(r"$S_m = S(k_c)$")
 ax[3].set_yscale("log"); ax[3].set_ylabel(r"$\langle A_c\rangle_t$")
 ax[0].legend(fontsize=7)
-fig.suptitle(r"narrow EBC container ($l_x = 50$, $l_y = 5$, $F = 12$, $A = 0.1$); dashed: the paper's $\omega_c = 33.4$")
+fig.suptitle(r"narrow EBC container ($l_x = 50$, $l_y = 5$, $F = 12$; $r_p$ and $A$ as labelled, else 0.9 and 0.1); dashed: the paper's $\omega_c = 33.4$")
 fig.tight_layout()
 fig.savefig(f"{args.out}/narrow_ebc_sweep.png", dpi=110)
 

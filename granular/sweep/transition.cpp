@@ -35,25 +35,26 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
     }
   }
   if (n < 6) return t;
+  // Only a real transition counts: a steep middle line between two flatter branches,
+  // crossing them in order inside the swept range. Of the splits that describe one, the
+  // one with the least total squared residual wins (the unconstrained best can be a split
+  // that a single off-branch point, e.g. another roll state, bends out of order).
   double best = std::numeric_limits<double>::infinity();
-  Line la, lb, lc;
+  double w1 = kNaN, w2 = kNaN;
   for (std::size_t i = 2; i + 4 <= n; ++i)      // group 1: [0, i)
     for (std::size_t j = i + 2; j + 2 <= n; ++j) {  // group 2: [i, j), group 3: [j, n)
       const Line a = fit(omega.subspan(0, i), C.subspan(0, i));
       const Line b = fit(omega.subspan(i, j - i), C.subspan(i, j - i));
       const Line c = fit(omega.subspan(j, n - j), C.subspan(j, n - j));
       const double s = a.sse + b.sse + c.sse;
-      if (s < best) {
-        best = s;
-        la = a;
-        lb = b;
-        lc = c;
-      }
+      if (!(s < best)) continue;
+      const double x1 = cross(a, b), x2 = cross(b, c);
+      if (!(b.c1 > a.c1 && b.c1 > c.c1 && x1 < x2 && x1 >= omega[0] && x2 <= omega[n - 1])) continue;
+      best = s;
+      w1 = x1;
+      w2 = x2;
     }
-  // Only a real transition counts: a steep middle line between two flatter branches,
-  // crossing them in order inside the swept range (else no width is reported).
-  const double w1 = cross(la, lb), w2 = cross(lb, lc);
-  if (!(lb.c1 > la.c1 && lb.c1 > lc.c1 && w1 < w2 && w1 >= omega[0] && w2 <= omega[n - 1])) return t;
+  if (!std::isfinite(best)) return t;
   t.omega_1 = w1;
   t.omega_2 = w2;
   t.delta_omega = t.omega_2 - t.omega_1;

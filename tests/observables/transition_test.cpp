@@ -61,3 +61,26 @@ TEST(Transition, NoKinkGivesNoWidth) {
   EXPECT_TRUE(std::isnan(t.omega_1) || (t.omega_1 < t.omega_2 && t.omega_1 >= 30 && t.omega_2 <= 39));
   EXPECT_TRUE(std::isnan(t.omega_c));
 }
+
+TEST(Transition, ANoisyConvectiveBranchDoesNotHideTheJump) {
+  // As in the A = 0.2 narrow sweep (docs/validation/narrow_ebc.md): a flat Leidenfrost
+  // branch C = 0.01 w up to 33.75, a jump to 34, then a rising convective branch with one
+  // point in another roll state (37, low). The split with the least total squared residual
+  // puts 34 ... 37 in the middle and {38, ..., 45} last, which crosses in the wrong order;
+  // the construction must take the best split that describes a transition.
+  const std::vector<double> w{30, 31, 32, 33, 33.25, 33.5, 33.75, 34, 35, 36, 37, 38, 40, 42, 45};
+  std::vector<double> c;
+  for (double x : w) c.push_back(x <= 33.75 ? 0.01 * x : (x == 37 ? 1.74 : 1.6 + 0.3 * (x - 34)));
+  const auto t = estimate_transition(w, c, 0.1);
+  // lines 1 and 2 are exact (the Leidenfrost points, and the two points of the jump), so
+  // they cross at the last Leidenfrost point
+  EXPECT_NEAR(t.omega_1, 33.75, 1e-9);
+  // line 3: the least-squares line of the convective points 35 ... 45 (closed form), with
+  // the jump's line through (33.75, 0.3375) and (34, 1.6)
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
+  for (std::size_t k = 8; k < w.size(); ++k) sx += w[k], sy += c[k], sxx += w[k] * w[k], sxy += w[k] * c[k], ++m;
+  const double b3 = (m * sxy - sx * sy) / (m * sxx - sx * sx), a3 = (sy - b3 * sx) / m;
+  const double b2 = (1.6 - 0.3375) / 0.25, a2 = 1.6 - b2 * 34.0;
+  EXPECT_NEAR(t.omega_2, (a3 - a2) / (b2 - b3), 1e-9);
+  EXPECT_GT(t.delta_omega, 0.0);
+}
