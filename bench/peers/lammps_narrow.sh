@@ -56,11 +56,22 @@ N=$(grep -m1 -oE 'Created [0-9]+ atoms' "$W/log.lammps" | grep -oE '[0-9]+')
 LOOP=$(grep -m1 -oE 'Loop time of [0-9.e+-]+' "$W/log.lammps" | awk '{print $4}')
 LMP_RATIO=$(/usr/bin/python3 -c "print($LOOP / ($STEPS * $DT))")
 
-# ours: fluidise for 20 time units, then time 20 more (the resumed part)
+# ours: fluidise for 20 time units, then time 20 more (the resumed part), twice: with the
+# standard observers of `granular run` (fields and columns sampled every 0.02, centre of
+# mass), and with the engine alone, as LAMMPS runs here (thermo output only; ours keeps its
+# energy series every 0.1)
+BARE=(--set observe.fields=false --set observe.columns=false --set observe.com=false)
 "$LF" granular run "$SRC/configs/granular/narrow_ebc.toml" --duration 20 --out "$W/ed" --quiet
 "$LF" granular run --resume "$W/ed/RUN.h5" --duration 40 --quiet --json > "$W/ed.json"
-ED_RATIO=$(/usr/bin/python3 -c "import json; j=json.load(open('$W/ed.json')); print(j['wall_seconds'] / j['duration'])")
-echo "machine: $(lscpu | grep 'Model name' | sed 's/Model name: *//'), $(getconf _NPROCESSORS_ONLN) cores (shared with other jobs)"
+"$LF" granular run "$SRC/configs/granular/narrow_ebc.toml" "${BARE[@]}" --duration 20 --out "$W/bare" --quiet
+"$LF" granular run --resume "$W/bare/RUN.h5" --duration 40 --quiet --json > "$W/bare.json"
+ratio() { /usr/bin/python3 -c "import json; j=json.load(open('$1')); print(j['wall_seconds'] / j['duration'])"; }
+describe() { /usr/bin/python3 -c "import json; j=json.load(open('$1')); print(j['n_particles'], 'spheres,', j['events']['collisions'], 'collisions in', round(j['wall_seconds'],3), 's')"; }
+ED_RATIO=$(ratio "$W/ed.json")
+BARE_RATIO=$(ratio "$W/bare.json")
+echo "machine: $(lscpu | grep 'Model name' | sed 's/Model name: *//'), $(getconf _NPROCESSORS_ONLN) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "lammps: N = $N, dt = $DT, $STEPS steps, loop time $LOOP s: $LMP_RATIO wall s per time unit"
-echo "event-driven: $(/usr/bin/python3 -c "import json; j=json.load(open('$W/ed.json')); print(j['n_particles'], 'spheres,', j['events']['collisions'], 'collisions in', round(j['wall_seconds'],3), 's')"): $ED_RATIO wall s per time unit"
-echo "ratio (lammps / event-driven): $(/usr/bin/python3 -c "print(round($LMP_RATIO / $ED_RATIO, 1))")x"
+echo "event-driven, standard observers: $(describe "$W/ed.json"): $ED_RATIO wall s per time unit"
+echo "event-driven, engine alone: $(describe "$W/bare.json"): $BARE_RATIO wall s per time unit"
+echo "ratio (lammps / event-driven), standard observers: $(/usr/bin/python3 -c "print(round($LMP_RATIO / $ED_RATIO, 1))")x"
+echo "ratio (lammps / event-driven), engine alone: $(/usr/bin/python3 -c "print(round($LMP_RATIO / $BARE_RATIO, 1))")x"
