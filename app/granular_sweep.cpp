@@ -80,8 +80,10 @@ void sweep(const SweepCliOptions& o) {
     emit_json(j);
   } else {
     for (const auto& [b, t] : j["transitions"].items())
-      fmt::print("{}: omega_c = {} (<C> = A omega), two-line omega_1 = {}, omega_2 = {}, delta_omega = {}\n", b,
-                 t["omega_c"].dump(), t["omega_1"].dump(), t["omega_2"].dump(), t["delta_omega"].dump());
+      fmt::print("{}: omega_c = {} (<C> = A omega), two-line omega_1 = {}, omega_2 = {}, delta_omega = {}; "
+                 "eps from {} omega_c = {}\n",
+                 b, t["omega_c"].dump(), t["omega_1"].dump(), t["omega_2"].dump(), t["delta_omega"].dump(),
+                 t["eps_from"].get<std::string>(), t["omega_c_eps"].dump());
   }
 }
 

@@ -57,7 +57,7 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     e.second += 1;
   }
   nlohmann::json tr = nlohmann::json::object();
-  std::string comments, tcsv = "boundary,A,omega_c,omega_1,omega_2,delta_omega,omega_c_lines\n";
+  std::string comments, tcsv = "boundary,A,omega_c,omega_1,omega_2,delta_omega,omega_c_lines,omega_c_eps,eps_from\n";
   for (const auto& [b, pts] : curve) {
     std::vector<double> w, c;
     for (const auto& [om, sc] : pts) {
@@ -65,18 +65,24 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
       c.push_back(sc.first / sc.second);
     }
     const Transition t = estimate_transition(w, c, A);
+    // eps refers to the crossing <C> = A omega where there is one, else to the two-line
+    // omega_c (the paper's definition, which it finds to coincide with the crossing)
+    const bool crossing = std::isfinite(t.omega_c);
+    const double wc_eps = crossing ? t.omega_c : t.omega_c_lines;
+    const std::string from = crossing ? "crossing" : std::isfinite(wc_eps) ? "two-line" : "none";
     tr[b] = {{"omega_c", t.omega_c},     {"omega_1", t.omega_1},
              {"omega_2", t.omega_2},     {"delta_omega", t.delta_omega},
-             {"omega_c_lines", t.omega_c_lines}, {"A", A}};
+             {"omega_c_lines", t.omega_c_lines}, {"A", A},
+             {"omega_c_eps", wc_eps},    {"eps_from", from}};
     comments += fmt::format("# {}: omega_c = {:.6g} (<C> = A omega, interpolated); two-line omega_1 = {:.6g}, "
-                            "omega_2 = {:.6g}, delta_omega = {:.6g}; A = {}\n",
-                            b, t.omega_c, t.omega_1, t.omega_2, t.delta_omega, A);
-    tcsv += fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", b, A, t.omega_c, t.omega_1, t.omega_2,
-                        t.delta_omega, t.omega_c_lines);
+                            "omega_2 = {:.6g}, delta_omega = {:.6g}; A = {}; eps from {} omega_c = {:.6g}\n",
+                            b, t.omega_c, t.omega_1, t.omega_2, t.delta_omega, A, from, wc_eps);
+    tcsv += fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", b, A, t.omega_c, t.omega_1,
+                        t.omega_2, t.delta_omega, t.omega_c_lines, wc_eps, from);
   }
   for (auto& r : rows) {
     const std::string b = r.value("boundary", "");
-    const double wc = tr.contains(b) ? tr[b]["omega_c"].get<double>() : kNaN;
+    const double wc = tr.contains(b) && tr[b]["omega_c_eps"].is_number() ? tr[b]["omega_c_eps"].get<double>() : kNaN;
     r["eps"] = std::isfinite(wc) ? (num(r, "omega") - wc) / wc : kNaN;
   }
   // CSV
@@ -113,7 +119,12 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
   }
   for (const auto& [b, t] : tr.items()) {
     h.group("/transition/" + b);
-    for (const auto& [k, v] : t.items()) h.attr("/transition/" + b, k, v.is_number() ? v.get<double>() : kNaN);
+    for (const auto& [k, v] : t.items()) {
+      if (v.is_string())
+        h.attr("/transition/" + b, k, v.get<std::string>());
+      else
+        h.attr("/transition/" + b, k, v.is_number() ? v.get<double>() : kNaN);
+    }
   }
   h.commit();
   return {{"transitions", tr}, {"rows", rows}, {"summary_csv", (out / "summary.csv").string()},

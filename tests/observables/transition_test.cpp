@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
+#include "granular/sweep/summary.hpp"
 #include "granular/sweep/sweep_plan.hpp"
 #include "granular/sweep/transition.hpp"
 
@@ -83,4 +87,34 @@ TEST(Transition, ANoisyConvectiveBranchDoesNotHideTheJump) {
   const double b2 = (1.6 - 0.3375) / 0.25, a2 = 1.6 - b2 * 34.0;
   EXPECT_NEAR(t.omega_2, (a3 - a2) / (b2 - b3), 1e-9);
   EXPECT_GT(t.delta_omega, 0.0);
+}
+
+TEST(Summary, EpsRefersToTheCrossingElseToTheTwoLineOmegaC) {
+  // the three exact lines of ThreeLinesAndTheCrossing: omega_1 = 33, omega_2 = 33.5
+  auto C = [](double w) {
+    return w <= 33.0 ? 0.05 * w + 1.0 : (w <= 33.5 ? 2.65 + 2.0 * (w - 33.0) : 3.65 + 0.1 * (w - 33.5));
+  };
+  std::vector<nlohmann::json> rows;
+  for (double x : {30.0, 31.0, 32.0, 32.5, 33.1, 33.25, 33.4, 34.0, 35.0, 36.0, 38.0})
+    rows.push_back({{"omega", x}, {"boundary", "ebc"}, {"C_mean", C(x)}});
+  const auto dir = std::filesystem::temp_directory_path() / "lf_summary_eps_test";
+  std::filesystem::remove_all(dir);
+  // A = 0.1: <C> crosses 0.1 omega on the steep line, at (2 x 33 - 2.65) / 1.9
+  auto with_crossing = lf::granular::sweep::write_summary(rows, 0.1, dir);
+  const double wx = (2.0 * 33.0 - 2.65) / 1.9;
+  EXPECT_EQ(with_crossing["transitions"]["ebc"]["eps_from"], "crossing");
+  for (const auto& r : with_crossing["rows"])
+    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - wx) / wx, 1e-12);
+  // A = 1: <C> stays far below omega, no crossing; eps then refers to (33 + 33.5) / 2
+  auto lines = lf::granular::sweep::write_summary(rows, 1.0, dir);
+  EXPECT_EQ(lines["transitions"]["ebc"]["eps_from"], "two-line");
+  for (const auto& r : lines["rows"])
+    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - 33.25) / 33.25, 1e-9);
+  std::ifstream t(dir / "transition.csv");
+  std::string header, line;
+  std::getline(t, header);
+  std::getline(t, line);
+  EXPECT_EQ(header, "boundary,A,omega_c,omega_1,omega_2,delta_omega,omega_c_lines,omega_c_eps,eps_from");
+  EXPECT_NE(line.find(",two-line"), std::string::npos) << line;
+  std::filesystem::remove_all(dir);
 }
