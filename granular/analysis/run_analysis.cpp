@@ -71,6 +71,7 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
     j["tau_v"] = kNaN;
     j["tau_v_err"] = kNaN;
     j["tau_v_fit_window"] = {kNaN, kNaN};
+    j["tau_v_resolved"] = false;
     return;
   }
   const auto vx = in.real("/fields/window_vx"), vz = in.real("/fields/window_vz");
@@ -104,6 +105,10 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
   j["tau_v_fit_error"] = r.fv.fit.tau_v_err;
   j["tau_v_fit_window"] = {r.fv.fit.window_lo, r.fv.fit.window_hi};
   j["tau_v_floor"] = r.fv.fit.floor;
+  // resolved: the fitted tail falls by at least 1/e across the fit window; a longer tau_v is
+  // an extrapolation of a barely decaying tail (near the transition), not a measurement
+  const double tau = r.fv.fit.tau_v;
+  j["tau_v_resolved"] = std::isfinite(tau) && r.fv.fit.window_hi - r.fv.fit.window_lo >= tau;
   j["F_v_bins"] = r.fv.bins_used;
 }
 

@@ -18,6 +18,10 @@ d = sys.argv[1]
 j = json.load(open(f"{d}/a.json"))
 for k in ["C", "C_star", "tau_v", "k_c", "lambda_c", "S_m", "A_c_mean", "A_c_std", "lfo_frequency"]:
     assert k in j, k
+# tau_v counts as resolved only when the fit window spans at least tau_v
+lo, hi = j["tau_v_fit_window"]
+tau = j["tau_v"]
+assert j["tau_v_resolved"] == (None not in (tau, lo, hi) and hi - lo >= tau), j
 with h5py.File(f"{d}/r/RUN.h5", "r") as f:
     vz, cnt = f["fields/vz"][...], f["fields/count"][...]
     samples = f["fields"].attrs["samples"]
