@@ -28,7 +28,7 @@ struct CellGrid {
   std::vector<Head> head;
   std::vector<std::uint8_t> more;
   // per sphere k, at [k + 1]: next sphere in its cell, -1; [0] = -1 so that "the next of
-  // none" is none (the pair scan walks two steps of a list without branching)
+  // none" is none (remove() refreshes a cell's Head without branching on its size)
   std::vector<std::int32_t> next_buf;
   std::vector<std::int32_t> prev;   // per sphere: previous in its cell, -1
   std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
@@ -42,11 +42,6 @@ struct CellGrid {
   int coord(int d, double pos) const;
   void insert(std::int32_t k, int ix, int iy, int iz);
   void remove(std::int32_t k);
-  // Walk a cell's list (tests, checks): f(sphere) for each member.
-  template <class F>
-  void for_each_in(int id, F&& f) const {
-    for (std::int32_t j = head[id].first; j >= 0; j = next()[j]) f(j);
-  }
   // Lower and upper face of sphere k's cell along d (+-inf for the open ends).
   double face_lo(int d, int i) const {
     if (i == 0 && !periodic[d]) return -std::numeric_limits<double>::infinity();
