@@ -193,6 +193,7 @@ __attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
 // give the same trajectory, bit for bit).
 const bool kHaveAvx2 = [] {
   const char* e = std::getenv("LF_PAIR_SCAN");
+  __builtin_cpu_init();  // this runs as a static initialiser: do not rely on libgcc's order
   return __builtin_cpu_supports("avx2") && !(e && std::string_view(e) == "scalar");
 }();
 #endif
