@@ -3,7 +3,9 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
+#include <cstring>
 #include <functional>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -205,12 +207,42 @@ void write_dataset(hid_t file, H5Writer& w, const std::string& name, const std::
 }
 }  // namespace
 
+namespace {
+std::size_t content_hash(const std::vector<double>& data) {
+  return std::hash<std::string_view>{}(
+      std::string_view(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(double)));
+}
+}  // namespace
+
 void H5Writer::dataset(const std::string& name, const std::vector<double>& data,
                        const std::vector<std::string>& dims, const std::string& units,
                        const std::string& description) {
   write_dataset<double>(file_, *this, name, data, dims, units, description, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                         [this](const std::string& p) { return dim_size(p); },
                         [&](hid_t d) { attach(d, dims, name); });
+  if (data.size() >= kShareMin) written_.emplace(content_hash(data), absolute(name, "/"));
+}
+
+std::string H5Writer::written_as(const std::vector<double>& data) const {
+  if (data.size() < kShareMin) return {};
+  const auto [lo, hi] = written_.equal_range(content_hash(data));
+  for (auto it = lo; it != hi; ++it) {
+    // the hash only nominates: the stored values must be the same, read back and compared
+    hid_t d = H5Dopen2(file_, it->second.c_str(), H5P_DEFAULT);
+    if (d < 0) continue;
+    hid_t sp = H5Dget_space(d);
+    const hssize_t n = H5Sget_simple_extent_npoints(sp);
+    H5Sclose(sp);
+    bool same = n == static_cast<hssize_t>(data.size());
+    if (same) {
+      std::vector<double> stored(data.size());
+      same = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, stored.data()) >= 0 &&
+             std::memcmp(stored.data(), data.data(), data.size() * sizeof(double)) == 0;
+    }
+    H5Dclose(d);
+    if (same) return it->second;
+  }
+  return {};
 }
 
 void H5Writer::dataset(const std::string& name, const std::vector<std::int64_t>& data,
@@ -351,6 +383,13 @@ std::string H5Reader::string(const std::string& name) const {
   H5Dclose(d);
   if (s < 0) throw InputError(fmt::format("'{}': dataset '{}' is not a string", path_.string(), name));
   return out;
+}
+
+bool H5Reader::has_attr(const std::string& object, const std::string& name) const {
+  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), "open " + object);
+  const bool yes = H5Aexists(o, name.c_str()) > 0;
+  H5Oclose(o);
+  return yes;
 }
 
 std::string H5Reader::attr_string(const std::string& object, const std::string& name) const {

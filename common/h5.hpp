@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace lf {
@@ -40,6 +41,12 @@ class H5Writer {
                const std::string& description);
   void string_dataset(const std::string& name, const std::string& text,
                       const std::string& description);
+  // The path of a dataset of at least kShareMin doubles that dataset() wrote earlier in
+  // this file with exactly these values (read back and compared), or "" if none. Run files
+  // use it for their checkpoint, whose observer series are the output series: the
+  // checkpoint then names the output dataset instead of storing the values twice.
+  std::string written_as(const std::vector<double>& data) const;
+  static constexpr std::size_t kShareMin = 4096;
 
   // Attributes on a group or dataset ("/" for the root).
   void attr(const std::string& object, const std::string& name, const std::string& value);
@@ -60,6 +67,7 @@ class H5Writer {
   std::filesystem::path final_, partial_;
   std::int64_t file_ = -1;
   bool committed_ = false;
+  std::unordered_multimap<std::size_t, std::string> written_;  // content hash -> dataset
 };
 
 class H5Reader {
@@ -76,6 +84,7 @@ class H5Reader {
   std::string string(const std::string& dataset) const;
   std::string attr_string(const std::string& object, const std::string& name) const;
   double attr_real(const std::string& object, const std::string& name) const;
+  bool has_attr(const std::string& object, const std::string& name) const;
   const std::filesystem::path& path() const { return path_; }
 
  private:

@@ -1,7 +1,8 @@
 #pragma once
 // Small helpers for observers' save()/restore(): a flat vector of doubles (or integers)
 // as a 1-D dataset with its own netCDF-style dimension "<name>_n", so that empty series
-// round-trip too.
+// round-trip too; or, when the same values were written as output just before, a scalar
+// placeholder naming that dataset (attribute same_as; read back flat).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +13,14 @@ namespace lf::granular::obs_io {
 
 inline void put(H5Writer& out, const std::string& group, const std::string& name,
                 const std::vector<double>& v) {
+  // a series the run file already holds as output is named, not stored again: a scalar
+  // placeholder whose attribute same_as gives the output dataset (get() follows it)
+  if (const std::string at = out.written_as(v); !at.empty()) {
+    out.dataset(group + "/" + name, std::vector<double>{0.0}, {}, "",
+                "checkpoint copy of the dataset named by the attribute same_as");
+    out.attr(group + "/" + name, "same_as", at);
+    return;
+  }
   out.dimension(group + "/" + name + "_n", v.size());
   out.dataset(group + "/" + name, v, {name + "_n"}, "", "");
 }
@@ -24,7 +33,8 @@ inline void put(H5Writer& out, const std::string& group, const std::string& name
   out.dataset(group + "/" + name, std::vector<double>{x}, {}, "", "");
 }
 inline std::vector<double> get(const H5Reader& in, const std::string& group, const std::string& name) {
-  return in.real(group + "/" + name);
+  const std::string p = group + "/" + name;
+  return in.has_attr(p, "same_as") ? in.real(in.attr_string(p, "same_as")) : in.real(p);
 }
 inline double get1(const H5Reader& in, const std::string& group, const std::string& name) {
   const auto v = in.real(group + "/" + name);

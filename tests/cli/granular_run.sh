@@ -63,6 +63,10 @@ for k in ["x", "vz", "t", "counter", "event_time"]:
 for k in ["pair", "floor", "cell"]:
     assert a["events/" + k][()] == b["events/" + k][()], k
 assert np.array_equal(a["energy/kinetic"][()], b["energy/kinetic"][()]), "energy series"
+# the observers' series too (restored from the checkpoint, whose long series only name the
+# output datasets: attribute same_as)
+for k in ["fields/n", "fields/vz", "fields/window_vz", "columns/n", "columns/vz", "com/z_cm"]:
+    assert np.array_equal(a[k][()], b[k][()], equal_nan=True), k
 PYEOF
 }
 compare "$W/whole/RUN.h5" "$W/part/RUN.h5" || fail "resumed run differs from the uninterrupted one"
@@ -86,4 +90,15 @@ else
 fi
 "$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sigwhole"
 compare "$W/sigwhole/RUN.h5" "$W/sig/RUN.h5" || fail "run resumed after SIGINT differs"
+# the checkpoint names the long output series instead of holding a second copy
+$PY - "$W/sigwhole/RUN.h5" <<'PYEOF' || fail "checkpoint stores the column series twice"
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r")
+c = f["checkpoint/observers/columns/n"]
+assert c.attrs.get("same_as") == "/columns/n" and c.size == 1, dict(c.attrs)
+PYEOF
+# and a resume from such a checkpoint: stop at 20, resume to 40, identical
+"$LF" granular run "$SCENE" "${BIG[@]}" --duration 20 --out "$W/half"
+"$LF" granular run --resume "$W/half/RUN.h5" --duration 40 --quiet
+compare "$W/sigwhole/RUN.h5" "$W/half/RUN.h5" || fail "run resumed from a same_as checkpoint differs"
 echo "granular_run: ok"
