@@ -11,6 +11,11 @@ void CellGrid::setup(std::size_t n_spheres) {
   next_buf.assign(n_spheres + 1, -1);
   prev.assign(n_spheres, -1);
   for (auto& v : c) v.assign(n_spheres, 0);
+  for (int d = 0; d < 3; ++d) {
+    lo_face[d].resize(n[d]);
+    hi_face[d].resize(n[d]);
+    for (int i = 0; i < n[d]; ++i) lo_face[d][i] = face_lo(d, i), hi_face[d][i] = face_hi(d, i);
+  }
 }
 
 int CellGrid::coord(int d, double pos) const {
@@ -52,6 +57,7 @@ void CellGrid::remove(std::int32_t k) {
 
 std::size_t CellGrid::memory_bytes() const {
   return head.size() * (sizeof(Head) + sizeof(std::uint8_t)) +
+         (lo_face[0].size() + lo_face[1].size() + lo_face[2].size()) * 2 * sizeof(double) +
          (next_buf.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
 }
 

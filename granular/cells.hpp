@@ -32,7 +32,10 @@ struct CellGrid {
   std::vector<std::int32_t> next_buf;
   std::vector<std::int32_t> prev;   // per sphere: previous in its cell, -1
   std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
+  // per dimension and cell coordinate: face_lo() and face_hi(), tabulated by setup()
+  std::array<std::vector<double>, 3> lo_face, hi_face;
 
+  // Size the per-cell and per-sphere arrays for the geometry above (set it first).
   void setup(std::size_t n_spheres);
   int cell_id(int ix, int iy, int iz) const { return (iz * n[1] + iy) * n[0] + ix; }
   const std::int32_t* next() const { return next_buf.data() + 1; }  // next()[-1] == -1

@@ -1,218 +1,39 @@
 // Pair prediction: the earliest contact of a sphere with the spheres of the 27 cells
 // around it (cells have edges >= 1 d, so no possible partner is farther).
 //
-// Candidates are compared by (time, partner index), a total order, so the result does not
-// depend on the order of the cell lists (checkpoints rebuild them in index order), and it
-// is the same double as pair_contact() gives: the trajectory is the same event for event
-// as with the plain loop over the lists that this replaces.
+// The candidates are gathered first and then tested in batches (pair_test.cpp), in a loop
+// without data-dependent branches. The test's result does not depend on the candidates'
+// order (a total order by time and index), so the gathers below, which list them in
+// different orders, give the same trajectory bit for bit.
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
-#include <limits>
-#include <string_view>
+#include <bit>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 #if defined(__x86_64__)
 #include <immintrin.h>
-#define LF_PAIR_AVX2 1
+#define LF_GATHER_AVX512 1
 #endif
 
-#include "granular/roots.hpp"
+#include "granular/pair_test.hpp"
 #include "granular/simulation_impl.hpp"
 
 namespace lf::granular {
 
 namespace {
 
-// tn + pair_contact() for a candidate with b = bb, |dr|^2 - 1 = c and discriminant disc,
-// without a branch on the outcome (about half the candidates approach: unpredictable):
-// approaching (bb < 0) and meeting (disc >= 0, always so when overlapping by round-off,
-// c <= 0, where the contact is now: tau = 0), else kNever. For a contact it is the same
-// expression as pair_contact(), so the same double. SSE2 (the x86-64 baseline) gives a
-// square root without the errno branch of std::sqrt, and a select by mask.
-inline double contact_time_or_never(double tn, double bb, double c, double disc) {
-#if defined(__SSE2__)
-  const __m128d zero = _mm_setzero_pd();
-  const __m128d d = _mm_max_sd(_mm_set_sd(disc), zero);
-  const double root = _mm_cvtsd_f64(_mm_sqrt_sd(d, d));
-  const double cp = _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(c), zero));
-  const __m128d t = _mm_set_sd(tn + cp / (root - bb));
-  const __m128d hit =
-      _mm_and_pd(_mm_cmplt_sd(_mm_set_sd(bb), zero), _mm_cmpge_sd(_mm_set_sd(disc), zero));
-  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(hit, t), _mm_andnot_pd(hit, _mm_set_sd(kNever))));
-#else
-  return bb < 0.0 && disc >= 0.0 ? tn + std::max(c, 0.0) / (std::sqrt(disc) - bb) : kNever;
-#endif
-}
+constexpr int kBatch = 64;  // candidates per test call; a gather step adds at most 8
 
-// What the candidate test needs of the scanning sphere and the box.
-struct ScanFrame {
-  Sphere me;
-  double tn, g, hg;
-  bool px, py, pz;
-  double Lx, Ly, Lz, hx, hy, hz;
+// The cells around the scanning sphere: per dimension the neighbouring coordinates,
+// wrapped where periodic, dropped beyond a wall.
+struct Stencil {
+  int nb[3][3], nn[3];
+  // x neighbours as runs of consecutive cells (one run, or two where x wraps around)
+  int run_start[3], run_len[3], n_runs;
 };
 
-// The earliest of the candidates, by (time, index): better() is the lexicographic order,
-// with "nothing yet" (bj < 0) after everything at the same time.
-inline bool better(double tp, std::int32_t j, double bt, std::int32_t bj) {
-  return tp < bt || (tp == bt && bj >= 0 && j < bj);
-}
-
-// The plain loop: one candidate at a time.
-void test_scalar(const Sphere* __restrict P, const std::int32_t* cand, int nc,
-                 const ScanFrame& f, double& best_t, std::int32_t& best_j) {
-  const Sphere& me = f.me;
-  double bt = best_t;
-  std::int32_t bj = best_j;
-  for (int q = 0; q < nc; ++q) {
-    const std::int32_t j = cand[q];
-    const Sphere& o = P[j];
-    const double dt = f.tn - o.t;
-    double rx = me.x - (o.x + o.vx * dt);
-    double ry = me.y - (o.y + o.vy * dt);
-    double rz = me.z - (o.z + dt * (o.vz - f.hg * dt));
-    if (f.px) rx = rx > f.hx ? rx - f.Lx : (rx < -f.hx ? rx + f.Lx : rx);
-    if (f.py) ry = ry > f.hy ? ry - f.Ly : (ry < -f.hy ? ry + f.Ly : ry);
-    if (f.pz) rz = rz > f.hz ? rz - f.Lz : (rz < -f.hz ? rz + f.Lz : rz);
-    const double wx = me.vx - o.vx, wy = me.vy - o.vy, wz = me.vz - (o.vz - f.g * dt);
-    const double bb = rx * wx + ry * wy + rz * wz;
-    const double c = rx * rx + ry * ry + rz * rz - 1.0;
-    const double disc = bb * bb - (wx * wx + wy * wy + wz * wz) * c;
-    const double tp = contact_time_or_never(f.tn, bb, c, disc);
-    const bool b = better(tp, j, bt, bj);
-    bt = b ? tp : bt;
-    bj = b ? j : bj;
-  }
-  best_t = bt;
-  best_j = bj;
-}
-
-#if defined(LF_PAIR_AVX2)
-// Minimum image along a periodic dimension: the scalar rule r > h ? r - L : r < -h ? r + L : r.
-__attribute__((target("avx2"))) inline __m256d wrap_avx2(__m256d r, double h, double L) {
-  const __m256d H = _mm256_set1_pd(h), LL = _mm256_set1_pd(L);
-  const __m256d up = _mm256_cmp_pd(r, H, _CMP_GT_OQ);
-  const __m256d dn = _mm256_cmp_pd(r, _mm256_sub_pd(_mm256_setzero_pd(), H), _CMP_LT_OQ);
-  const __m256d lo = _mm256_blendv_pd(r, _mm256_add_pd(r, LL), dn);
-  return _mm256_blendv_pd(lo, _mm256_sub_pd(r, LL), up);
-}
-
-// Four candidates at a time, each lane keeping its own earliest (no chain of dependent
-// compares from one candidate to the next); the lanes are merged by better() at the end,
-// so the result is the one of test_scalar. Every operation is the scalar one, in the same
-// order, without FMA (not enabled here): each lane's contact time is the same double.
-// The records (64 B each) are loaded as two 4 x 4 blocks and transposed.
-__attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
-                                               const std::int32_t* cand, int nc,
-                                               const ScanFrame& f, double& best_t,
-                                               std::int32_t& best_j) {
-  const Sphere& me = f.me;
-  const __m256d tn = _mm256_set1_pd(f.tn), hg = _mm256_set1_pd(f.hg), g = _mm256_set1_pd(f.g);
-  const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
-  const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy),
-                mvz = _mm256_set1_pd(me.vz);
-  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd(),
-                never = _mm256_set1_pd(kNever);
-  __m256d bt = _mm256_set1_pd(best_t);
-  __m256d bj = _mm256_set1_pd(static_cast<double>(best_j));  // indices are exact doubles
-  for (int q = 0; q < nc; q += 4) {
-    // a short last group is padded with the first candidate (a repeat cannot change the
-    // earliest)
-    const std::int32_t j0 = cand[q];
-    const std::int32_t j1 = q + 1 < nc ? cand[q + 1] : j0;
-    const std::int32_t j2 = q + 2 < nc ? cand[q + 2] : j0;
-    const std::int32_t j3 = q + 3 < nc ? cand[q + 3] : j0;
-    const __m256d a0 = _mm256_load_pd(&P[j0].x), a1 = _mm256_load_pd(&P[j1].x);
-    const __m256d a2 = _mm256_load_pd(&P[j2].x), a3 = _mm256_load_pd(&P[j3].x);
-    const __m256d b0 = _mm256_load_pd(&P[j0].vy), b1 = _mm256_load_pd(&P[j1].vy);
-    const __m256d b2 = _mm256_load_pd(&P[j2].vy), b3 = _mm256_load_pd(&P[j3].vy);
-    const __m256d s0 = _mm256_unpacklo_pd(a0, a1), s1 = _mm256_unpackhi_pd(a0, a1);
-    const __m256d s2 = _mm256_unpacklo_pd(a2, a3), s3 = _mm256_unpackhi_pd(a2, a3);
-    const __m256d ox = _mm256_permute2f128_pd(s0, s2, 0x20);
-    const __m256d oz = _mm256_permute2f128_pd(s0, s2, 0x31);
-    const __m256d oy = _mm256_permute2f128_pd(s1, s3, 0x20);
-    const __m256d ovx = _mm256_permute2f128_pd(s1, s3, 0x31);
-    const __m256d u0 = _mm256_unpacklo_pd(b0, b1), u1 = _mm256_unpackhi_pd(b0, b1);
-    const __m256d u2 = _mm256_unpacklo_pd(b2, b3), u3 = _mm256_unpackhi_pd(b2, b3);
-    const __m256d ovy = _mm256_permute2f128_pd(u0, u2, 0x20);
-    const __m256d ot = _mm256_permute2f128_pd(u0, u2, 0x31);
-    const __m256d ovz = _mm256_permute2f128_pd(u1, u3, 0x20);
-
-    const __m256d dt = _mm256_sub_pd(tn, ot);
-    __m256d rx = _mm256_sub_pd(mx, _mm256_add_pd(ox, _mm256_mul_pd(ovx, dt)));
-    __m256d ry = _mm256_sub_pd(my, _mm256_add_pd(oy, _mm256_mul_pd(ovy, dt)));
-    __m256d rz = _mm256_sub_pd(
-        mz, _mm256_add_pd(oz, _mm256_mul_pd(dt, _mm256_sub_pd(ovz, _mm256_mul_pd(hg, dt)))));
-    if (f.px) rx = wrap_avx2(rx, f.hx, f.Lx);
-    if (f.py) ry = wrap_avx2(ry, f.hy, f.Ly);
-    if (f.pz) rz = wrap_avx2(rz, f.hz, f.Lz);
-    const __m256d wx = _mm256_sub_pd(mvx, ovx), wy = _mm256_sub_pd(mvy, ovy);
-    const __m256d wz = _mm256_sub_pd(mvz, _mm256_sub_pd(ovz, _mm256_mul_pd(g, dt)));
-    const __m256d bb = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(rx, wx), _mm256_mul_pd(ry, wy)), _mm256_mul_pd(rz, wz));
-    const __m256d c = _mm256_sub_pd(
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)),
-                      _mm256_mul_pd(rz, rz)),
-        one);
-    const __m256d w2 = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(wx, wx), _mm256_mul_pd(wy, wy)), _mm256_mul_pd(wz, wz));
-    const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(bb, bb), _mm256_mul_pd(w2, c));
-    // contact_time_or_never(): max(disc, 0) and max(c, 0) with maxsd's operand order
-    const __m256d root = _mm256_sqrt_pd(_mm256_max_pd(disc, zero));
-    const __m256d cp = _mm256_max_pd(c, zero);
-    const __m256d t = _mm256_add_pd(tn, _mm256_div_pd(cp, _mm256_sub_pd(root, bb)));
-    const __m256d hit =
-        _mm256_and_pd(_mm256_cmp_pd(bb, zero, _CMP_LT_OQ), _mm256_cmp_pd(disc, zero, _CMP_GE_OQ));
-    const __m256d tp = _mm256_blendv_pd(never, t, hit);
-
-    const __m256d jj = _mm256_cvtepi32_pd(_mm_set_epi32(j3, j2, j1, j0));
-    const __m256d tie = _mm256_and_pd(
-        _mm256_cmp_pd(tp, bt, _CMP_EQ_OQ),
-        _mm256_and_pd(_mm256_cmp_pd(bj, zero, _CMP_GE_OQ), _mm256_cmp_pd(jj, bj, _CMP_LT_OQ)));
-    const __m256d win = _mm256_or_pd(_mm256_cmp_pd(tp, bt, _CMP_LT_OQ), tie);
-    bt = _mm256_blendv_pd(bt, tp, win);
-    bj = _mm256_blendv_pd(bj, jj, win);
-  }
-  alignas(32) double lt[4], lj[4];
-  _mm256_store_pd(lt, bt);
-  _mm256_store_pd(lj, bj);
-  double rt = best_t;
-  std::int32_t rj = best_j;
-  for (int l = 0; l < 4; ++l) {
-    const auto j = static_cast<std::int32_t>(lj[l]);
-    if (j >= 0 && better(lt[l], j, rt, rj)) rt = lt[l], rj = j;
-  }
-  best_t = rt;
-  best_j = rj;
-}
-
-// LF_PAIR_SCAN=scalar forces the plain loop (tests/cli/granular_simd.sh checks that both
-// give the same trajectory, bit for bit).
-const bool kHaveAvx2 = [] {
-  const char* e = std::getenv("LF_PAIR_SCAN");
-  __builtin_cpu_init();  // this runs as a static initialiser: do not rely on libgcc's order
-  return __builtin_cpu_supports("avx2") && !(e && std::string_view(e) == "scalar");
-}();
-#endif
-
-}  // namespace
-
-void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
-                                  std::int32_t& best_j) const {
-  const Sphere* __restrict P = s.p.data();
-  ScanFrame f;
-  f.me = P[i];
-  f.tn = tn, f.g = g, f.hg = 0.5 * g;
-  f.px = grid.periodic[0], f.py = grid.periodic[1], f.pz = grid.periodic[2];
-  f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
-  f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
-  // neighbour cell coordinates per dimension, wrapped where periodic (walls: dropped)
-  int nb[3][3], nn[3];
+Stencil stencil_of(const CellGrid& grid, std::int32_t i) {
+  Stencil st;
   for (int d = 0; d < 3; ++d) {
-    nn[d] = 0;
+    st.nn[d] = 0;
     const int ci = grid.c[d][i];
     for (int o = -1; o <= 1; ++o) {
       int c = ci + o;
@@ -220,62 +41,137 @@ void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double&
         if (!grid.periodic[d]) continue;
         c = (c + grid.n[d]) % grid.n[d];
       }
-      nb[d][nn[d]++] = c;
+      st.nb[d][st.nn[d]++] = c;
     }
   }
-  // Gather the candidates first (the cell lists are small arrays, cheap to walk), then test
-  // them in a loop without unpredictable branches: the loads of the candidates' records are
-  // independent.
-  constexpr int kBatch = 64;
-  std::int32_t cand[kBatch];
-  int nc = 0;
-  double bt = cut;  // pairs at or after the sphere's other events do not count
-  std::int32_t bj = -1;
-  auto test = [&] {
-#if defined(LF_PAIR_AVX2)
-    if (kHaveAvx2) {
-      if (nc > 0) test_avx2(P, cand, nc, f, bt, bj);
-      nc = 0;
-      return;
+  st.n_runs = 0;
+  for (int k = 0; k < st.nn[0]; ++k) {
+    const int c = st.nb[0][k];
+    if (st.n_runs > 0 && st.run_start[st.n_runs - 1] + st.run_len[st.n_runs - 1] == c) {
+      ++st.run_len[st.n_runs - 1];
+    } else {
+      st.run_start[st.n_runs] = c;
+      st.run_len[st.n_runs] = 1;
+      ++st.n_runs;
     }
-#endif
-    test_scalar(P, cand, nc, f, bt, bj);
+  }
+  return st;
+}
+
+// Collects candidates and tests a batch when it is nearly full.
+struct Batch {
+  Batch(const Sphere* p, const ScanFrame& frame, double cut) : P(p), f(frame), bt(cut) {}
+  const Sphere* __restrict P;
+  const ScanFrame& f;
+  double bt;  // pairs at or after `cut` (the sphere's other events) do not count
+  std::int32_t bj = -1;
+  int nc = 0;
+  std::int32_t cand[kBatch + 8];
+  void flush() {
+    test_candidates(P, cand, nc, f, bt, bj);
     nc = 0;
-  };
-  // Each cell's first two spheres come in one load (CellGrid::Head; -1 where fewer), stored
-  // without branching (a "none" or i itself is stored but not counted); only a cell with a
-  // third (rare: most hold 0-2) walks its list on from there.
+  }
+  void flush_if_full() {
+    if (nc > kBatch - 8) flush();
+  }
+  // the members of a cell after its first two (cells with a third are rare)
+  void add_rest(const std::int32_t* __restrict next, std::int32_t second, std::int32_t i) {
+    for (std::int32_t j = next[second]; j >= 0; j = next[j]) {
+      cand[nc] = j;
+      nc += j != i;
+      flush_if_full();
+    }
+  }
+};
+
+// One cell at a time: each cell's first two spheres come in one load (CellGrid::Head;
+// -1 where fewer), stored without branching (a "none" or i itself is stored but not
+// counted).
+void gather_scalar(const CellGrid& grid, const Stencil& st, std::int32_t i, Batch& b) {
   const CellGrid::Head* __restrict head = grid.head.data();
   const std::uint8_t* __restrict more = grid.more.data();
   const std::int32_t* __restrict next = grid.next();
-  for (int a = 0; a < nn[2]; ++a) {
-    for (int b = 0; b < nn[1]; ++b) {
-      const int row = (nb[2][a] * grid.n[1] + nb[1][b]) * grid.n[0];
-      for (int c = 0; c < nn[0]; ++c) {
-        const int id = row + nb[0][c];
+  for (int a = 0; a < st.nn[2]; ++a) {
+    for (int r = 0; r < st.nn[1]; ++r) {
+      const int row = (st.nb[2][a] * grid.n[1] + st.nb[1][r]) * grid.n[0];
+      for (int c = 0; c < st.nn[0]; ++c) {
+        const int id = row + st.nb[0][c];
         const CellGrid::Head h = head[id];
-        const std::int32_t j0 = h.first, j1 = h.second;
-        // ask for the records early (the wide bed's records do not fit the L2 cache)
-        __builtin_prefetch(P + std::max(j0, 0));
-        __builtin_prefetch(P + std::max(j1, 0));
-        cand[nc] = j0;
-        nc += (j0 >= 0) & (j0 != i);
-        cand[nc] = j1;
-        nc += (j1 >= 0) & (j1 != i);
-        if (more[id]) {
-          for (std::int32_t j = next[j1]; j >= 0; j = next[j]) {
-            cand[nc] = j;
-            nc += j != i;
-            if (nc > kBatch - 3) test();
-          }
-        }
-        if (nc > kBatch - 3) test();
+        b.cand[b.nc] = h.first;
+        b.nc += (h.first >= 0) & (h.first != i);
+        b.cand[b.nc] = h.second;
+        b.nc += (h.second >= 0) & (h.second != i);
+        if (more[id]) b.add_rest(next, h.second, i);
+        b.flush_if_full();
       }
     }
   }
-  test();
-  best_t = bt;
-  best_j = bj;
+}
+
+#if defined(LF_GATHER_AVX512)
+// A run of up to three consecutive cells at a time: their Heads (six indices) in one
+// masked load, the valid ones (>= 0, not i) packed to the front in a register and stored
+// whole (the buffer has room for eight). Nine rows of the stencil take nine to eighteen
+// such steps where the plain gather takes 27 cells with two tests each.
+__attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
+    const CellGrid& grid, const Stencil& st, std::int32_t i, Batch& b) {
+  const auto* __restrict head = reinterpret_cast<const std::int32_t*>(grid.head.data());
+  const std::uint8_t* __restrict more = grid.more.data();
+  const std::int32_t* __restrict next = grid.next();
+  const __m256i me = _mm256_set1_epi32(i), zero = _mm256_setzero_si256();
+  for (int a = 0; a < st.nn[2]; ++a) {
+    for (int r = 0; r < st.nn[1]; ++r) {
+      const int row = (st.nb[2][a] * grid.n[1] + st.nb[1][r]) * grid.n[0];
+      for (int u = 0; u < st.n_runs; ++u) {
+        const int id = row + st.run_start[u];
+        const int len = st.run_len[u];
+        const auto lanes = static_cast<__mmask8>((1u << (2 * len)) - 1u);
+        const __m256i h = _mm256_maskz_loadu_epi32(lanes, head + 2 * id);
+        const __mmask8 ok = _mm256_mask_cmpge_epi32_mask(lanes, h, zero) &
+                            _mm256_mask_cmpneq_epi32_mask(lanes, h, me);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.cand + b.nc),
+                           _mm256_maskz_compress_epi32(ok, h));
+        b.nc += std::popcount(static_cast<unsigned>(ok));
+        const __m128i m =
+            _mm_maskz_loadu_epi8(static_cast<__mmask16>((1u << len) - 1u), more + id);
+        if (_mm_test_epi8_mask(m, m)) {
+          for (int k = 0; k < len; ++k)
+            if (more[id + k]) b.add_rest(next, head[2 * (id + k) + 1], i);
+        }
+        b.flush_if_full();
+      }
+    }
+  }
+}
+#endif
+
+}  // namespace
+
+void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
+                                  std::int32_t& best_j) const {
+  ScanFrame f;
+  f.me = s.p[i];
+  f.tn = tn, f.g = g, f.hg = 0.5 * g;
+  // Minimum image only where the stencil wraps around (a sphere in the first or last cell
+  // of a periodic dimension); elsewhere every candidate is within two cells and the
+  // wrap would leave its separation as it is.
+  auto wraps = [&](int d) {
+    return grid.periodic[d] && (grid.c[d][i] == 0 || grid.c[d][i] == grid.n[d] - 1);
+  };
+  f.px = wraps(0), f.py = wraps(1), f.pz = wraps(2);
+  f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
+  f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
+  const Stencil st = stencil_of(grid, i);
+  Batch b(s.p.data(), f, cut);
+#if defined(LF_GATHER_AVX512)
+  if (scan_level() == ScanLevel::Avx512)
+    gather_avx512(grid, st, i, b);
+  else
+#endif
+    gather_scalar(grid, st, i, b);
+  b.flush();
+  best_t = b.bt;
+  best_j = b.bj;
 }
 
 }  // namespace lf::granular

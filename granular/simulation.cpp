@@ -154,37 +154,39 @@ void Simulation::Impl::predict_local(std::int32_t i, bool full) {
 double Simulation::Impl::predict(std::int32_t i, double tn) {
   double best = loc_time[i];
   EventKind kind = loc_kind[i];
-  std::int32_t partner = -1;
   const Sphere& me = s.p[i];
-  const int ci[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
-  const double pos[2] = {me.x, me.y};
-  const double vel[2] = {me.vx, me.vy};
-  for (int d = 0; d < 2; ++d) {
+  // The cell faces ahead, without branches on the signs of the velocities (as likely
+  // either way): x and y (and z without gravity) are crossed along a line. An open end
+  // (face at +-inf) or a velocity 0 gives no crossing.
+  const int nlin = g == 0.0 ? 3 : 2;
+  const double pos[3] = {me.x, me.y, me.z};
+  const double vel[3] = {me.vx, me.vy, me.vz};
+  double t_cell = kInf;
+  int code = -1;
+  for (int d = 0; d < nlin; ++d) {
     const double v = vel[d];
-    if (v > 0) {
-      const double hi = grid.face_hi(d, ci[d]);
-      if (hi != kInf) {
-        const double tau = std::max(0.0, (hi - pos[d]) / v);
-        if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d + 1;
-      }
-    } else if (v < 0) {
-      const double lo = grid.face_lo(d, ci[d]);
-      if (lo != -kInf) {
-        const double tau = std::max(0.0, (lo - pos[d]) / v);
-        if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 2 * d;
-      }
+    const int c = grid.c[d][i];
+    const bool up = v > 0;
+    const double face = up ? grid.hi_face[d][c] : grid.lo_face[d][c];
+    const double tc = v != 0.0 ? tn + std::max(0.0, (face - pos[d]) / v) : kInf;
+    const bool earlier = tc < t_cell;
+    t_cell = earlier ? tc : t_cell;
+    code = earlier ? 2 * d + static_cast<int>(up) : code;
+  }
+  if (nlin == 2) {
+    const int c = grid.c[2][i];
+    const double hi = grid.hi_face[2][c], lo = grid.lo_face[2][c];
+    if (hi != kInf) {
+      const double tau = entering_root(hi - me.z, -me.vz, 0.5 * g);
+      if (tn + tau < t_cell) t_cell = tn + tau, code = 5;
+    }
+    if (lo != -kInf) {
+      const double tau = entering_root(me.z - lo, me.vz, -0.5 * g);
+      if (tn + tau < t_cell) t_cell = tn + tau, code = 4;
     }
   }
-  const double hi = grid.face_hi(2, ci[2]);
-  if (hi != kInf) {
-    const double tau = entering_root(hi - me.z, -me.vz, 0.5 * g);
-    if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 5;
-  }
-  const double lo = grid.face_lo(2, ci[2]);
-  if (lo != -kInf) {
-    const double tau = entering_root(me.z - lo, me.vz, -0.5 * g);
-    if (tn + tau < best) best = tn + tau, kind = EventKind::Cell, partner = 4;
-  }
+  std::int32_t partner = -1;
+  if (t_cell < best) best = t_cell, kind = EventKind::Cell, partner = code;
   double pair_t;
   std::int32_t pair_j;
   scan_pairs(i, tn, best, pair_t, pair_j);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The pair scan's AVX2 path and its plain loop (LF_PAIR_SCAN=scalar) give the same
-# trajectory bit for bit: same event counts and the same final state, on the vibrated bed
-# with walls, with a periodic x boundary, and on the periodic gas (minimum image in x, y, z).
-# Skipped where the CPU has no AVX2 (then both runs take the plain loop).
+# The pair scan's vector paths (AVX-512 gather where the CPU has it, AVX2 test) and its
+# plain loops (LF_PAIR_SCAN=scalar; LF_PAIR_SCAN=avx2: AVX2 test, plain gather) give the
+# same trajectory bit for bit: same event counts and the same final state, on the vibrated
+# bed with walls, with a periodic x boundary, and on the periodic gas (minimum image in x,
+# y, z). Skipped where the CPU has no AVX2 (then every run takes the plain loop).
 # usage: bash granular_simd.sh PATH/TO/leidenfrost SOURCE_DIR
 set -euo pipefail
 LF=$1
@@ -17,9 +18,15 @@ run_pair() {  # name scene duration [--set ...]
   local name=$1 scene=$2 dur=$3
   shift 3
   "$LF" granular run "$scene" "$@" --duration "$dur" --quiet --out "$W/$name.simd" > /dev/null
-  LF_PAIR_SCAN=scalar "$LF" granular run "$scene" "$@" --duration "$dur" --quiet \
-    --out "$W/$name.scalar" > /dev/null
-  $PY - "$W/$name.simd/RUN.h5" "$W/$name.scalar/RUN.h5" "$name" <<'PYEOF'
+  for level in scalar avx2; do
+    LF_PAIR_SCAN=$level "$LF" granular run "$scene" "$@" --duration "$dur" --quiet \
+      --out "$W/$name.$level" > /dev/null
+    compare "$W/$name.simd/RUN.h5" "$W/$name.$level/RUN.h5" "$name (default vs $level)"
+  done
+}
+
+compare() {  # a.h5 b.h5 label
+  $PY - "$1" "$2" "$3" <<'PYEOF'
 import sys, h5py, numpy as np
 a, b, name = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r"), sys.argv[3]
 for k in ["x", "y", "z", "vx", "vy", "vz"]:

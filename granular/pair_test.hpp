@@ -1,0 +1,33 @@
+#pragma once
+// The pair test of the scan (pair_prediction.cpp): the earliest contact, by (time, partner
+// index), of one sphere with a batch of candidates. Internal to the engine.
+//
+// Candidates are compared by (time, partner index), a total order, so the result does not
+// depend on the candidates' order, and each contact time is the same double as
+// pair_contact() gives, whichever kernel runs.
+#include <cstdint>
+
+#include "granular/state.hpp"
+
+namespace lf::granular {
+
+// What the candidate test needs of the scanning sphere and the box.
+struct ScanFrame {
+  Sphere me;
+  double tn, g, hg;
+  bool px, py, pz;  // minimum image along x, y, z (only where the stencil wraps)
+  double Lx, Ly, Lz, hx, hy, hz;
+};
+
+// Which vector instructions the scan uses: chosen once from the CPU, or lowered by the
+// environment variable LF_PAIR_SCAN = "scalar" (plain loops) or "avx2" (AVX2 test, plain
+// gather); tests/cli/granular_simd.sh checks that every level gives the same trajectory.
+enum class ScanLevel { Scalar, Avx2, Avx512 };
+ScanLevel scan_level();
+
+// Fold candidates cand[0..nc) (no -1, not the scanning sphere; repeats allowed) into the
+// running earliest (best_t, best_j); best_j = -1 means "nothing yet".
+void test_candidates(const Sphere* __restrict P, const std::int32_t* cand, int nc,
+                     const ScanFrame& f, double& best_t, std::int32_t& best_j);
+
+}  // namespace lf::granular
