@@ -15,6 +15,24 @@ void CellGrid::setup(std::size_t n_spheres) {
     lo_face[d].resize(n[d]);
     hi_face[d].resize(n[d]);
     for (int i = 0; i < n[d]; ++i) lo_face[d][i] = face_lo(d, i), hi_face[d][i] = face_hi(d, i);
+    around[d].assign(n[d], Around{});
+    for (int i = 0; i < n[d]; ++i) {
+      Around& a = around[d][i];
+      for (int o = -1; o <= 1; ++o) {
+        int k = i + o;
+        if (k < 0 || k >= n[d]) {
+          if (!periodic[d]) continue;
+          k = (k + n[d]) % n[d];
+        }
+        a.c[a.n++] = k;
+        if (a.runs > 0 && a.run_start[a.runs - 1] + a.run_len[a.runs - 1] == k) {
+          ++a.run_len[a.runs - 1];
+        } else {
+          a.run_start[a.runs] = k;
+          a.run_len[a.runs++] = 1;
+        }
+      }
+    }
   }
 }
 
@@ -57,7 +75,8 @@ void CellGrid::remove(std::int32_t k) {
 
 std::size_t CellGrid::memory_bytes() const {
   return head.size() * (sizeof(Head) + sizeof(std::uint8_t)) +
-         (lo_face[0].size() + lo_face[1].size() + lo_face[2].size()) * 2 * sizeof(double) +
+         (lo_face[0].size() + lo_face[1].size() + lo_face[2].size()) *
+             (2 * sizeof(double) + sizeof(Around)) +
          (next_buf.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
 }
 

@@ -34,6 +34,15 @@ struct CellGrid {
   std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
   // per dimension and cell coordinate: face_lo() and face_hi(), tabulated by setup()
   std::array<std::vector<double>, 3> lo_face, hi_face;
+  // Per dimension and cell coordinate, tabulated by setup(): the coordinates of the cell
+  // and its neighbours (wrapped where periodic, dropped beyond a wall), and the same as
+  // runs of consecutive coordinates (one, or two where they wrap), which the pair scan
+  // loads a row at a time.
+  struct Around {
+    int n = 0, c[3] = {0, 0, 0};
+    int runs = 0, run_start[2] = {0, 0}, run_len[2] = {0, 0};
+  };
+  std::array<std::vector<Around>, 3> around;
 
   // Size the per-cell and per-sphere arrays for the geometry above (set it first).
   void setup(std::size_t n_spheres);

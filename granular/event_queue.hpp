@@ -74,8 +74,12 @@ class EventQueue {
   };
   Entry* heap() { return buf_.data() + kShift; }
   const Entry* heap() const { return buf_.data() + kShift; }
+  // Equal times (rare: two spheres predicting their common pair, or both at +inf) fall
+  // back to the index; the common case is one compare feeding the arithmetic pick.
   static bool less(const Entry& a, const Entry& b) {
-    return (a.t < b.t) | ((a.t == b.t) & (a.k < b.k));
+    if (a.t != b.t) [[likely]]
+      return a.t < b.t;
+    return a.k < b.k;
   }
   // Sift entry e, to be placed at slot p, towards the root.
   void up(std::int32_t p, Entry e) {

@@ -22,40 +22,14 @@ namespace {
 
 constexpr int kBatch = 64;  // candidates per test call; a gather step adds at most 8
 
-// The cells around the scanning sphere: per dimension the neighbouring coordinates,
-// wrapped where periodic, dropped beyond a wall.
+// The cells around the scanning sphere (CellGrid::around of its coordinates).
 struct Stencil {
-  int nb[3][3], nn[3];
-  // x neighbours as runs of consecutive cells (one run, or two where x wraps around)
-  int run_start[3], run_len[3], n_runs;
+  const CellGrid::Around *x, *y, *z;
 };
 
 Stencil stencil_of(const CellGrid& grid, std::int32_t i) {
-  Stencil st;
-  for (int d = 0; d < 3; ++d) {
-    st.nn[d] = 0;
-    const int ci = grid.c[d][i];
-    for (int o = -1; o <= 1; ++o) {
-      int c = ci + o;
-      if (c < 0 || c >= grid.n[d]) {
-        if (!grid.periodic[d]) continue;
-        c = (c + grid.n[d]) % grid.n[d];
-      }
-      st.nb[d][st.nn[d]++] = c;
-    }
-  }
-  st.n_runs = 0;
-  for (int k = 0; k < st.nn[0]; ++k) {
-    const int c = st.nb[0][k];
-    if (st.n_runs > 0 && st.run_start[st.n_runs - 1] + st.run_len[st.n_runs - 1] == c) {
-      ++st.run_len[st.n_runs - 1];
-    } else {
-      st.run_start[st.n_runs] = c;
-      st.run_len[st.n_runs] = 1;
-      ++st.n_runs;
-    }
-  }
-  return st;
+  return {&grid.around[0][grid.c[0][i]], &grid.around[1][grid.c[1][i]],
+          &grid.around[2][grid.c[2][i]]};
 }
 
 // Collects candidates and tests a batch when it is nearly full.
@@ -91,11 +65,11 @@ void gather_scalar(const CellGrid& grid, const Stencil& st, std::int32_t i, Batc
   const CellGrid::Head* __restrict head = grid.head.data();
   const std::uint8_t* __restrict more = grid.more.data();
   const std::int32_t* __restrict next = grid.next();
-  for (int a = 0; a < st.nn[2]; ++a) {
-    for (int r = 0; r < st.nn[1]; ++r) {
-      const int row = (st.nb[2][a] * grid.n[1] + st.nb[1][r]) * grid.n[0];
-      for (int c = 0; c < st.nn[0]; ++c) {
-        const int id = row + st.nb[0][c];
+  for (int a = 0; a < st.z->n; ++a) {
+    for (int r = 0; r < st.y->n; ++r) {
+      const int row = (st.z->c[a] * grid.n[1] + st.y->c[r]) * grid.n[0];
+      for (int c = 0; c < st.x->n; ++c) {
+        const int id = row + st.x->c[c];
         const CellGrid::Head h = head[id];
         b.cand[b.nc] = h.first;
         b.nc += (h.first >= 0) & (h.first != i);
@@ -119,12 +93,12 @@ __attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
   const std::uint8_t* __restrict more = grid.more.data();
   const std::int32_t* __restrict next = grid.next();
   const __m256i me = _mm256_set1_epi32(i), zero = _mm256_setzero_si256();
-  for (int a = 0; a < st.nn[2]; ++a) {
-    for (int r = 0; r < st.nn[1]; ++r) {
-      const int row = (st.nb[2][a] * grid.n[1] + st.nb[1][r]) * grid.n[0];
-      for (int u = 0; u < st.n_runs; ++u) {
-        const int id = row + st.run_start[u];
-        const int len = st.run_len[u];
+  for (int a = 0; a < st.z->n; ++a) {
+    for (int r = 0; r < st.y->n; ++r) {
+      const int row = (st.z->c[a] * grid.n[1] + st.y->c[r]) * grid.n[0];
+      for (int u = 0; u < st.x->runs; ++u) {
+        const int id = row + st.x->run_start[u];
+        const int len = st.x->run_len[u];
         const auto lanes = static_cast<__mmask8>((1u << (2 * len)) - 1u);
         const __m256i h = _mm256_maskz_loadu_epi32(lanes, head + 2 * id);
         const __mmask8 ok = _mm256_mask_cmpge_epi32_mask(lanes, h, zero) &

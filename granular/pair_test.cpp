@@ -51,7 +51,7 @@ inline bool better(double tp, std::int32_t j, double bt, std::int32_t bj) {
 
 // The plain loop: one candidate at a time.
 template <bool Wrap>
-void test_scalar(const Sphere* __restrict P, const std::int32_t* cand, int nc,
+void test_scalar(const Sphere* __restrict P, std::int32_t* cand, int nc,
                  const ScanFrame& f, double& best_t, std::int32_t& best_j) {
   const Sphere& me = f.me;
   double bt = best_t;
@@ -92,13 +92,13 @@ __attribute__((target("avx2"))) inline __m256d wrap_avx2(__m256d r, double h, do
 }
 
 // Four candidates at a time, each lane keeping its own earliest (no chain of dependent
-// compares from one candidate to the next); the lanes are merged by better() at the end,
-// so the result is the one of test_scalar. Every operation is the scalar one, in the same
+// compares from one candidate to the next); the lanes are merged in the same order at the
+// end, so the result is the one of test_scalar. Every operation is the scalar one, in the same
 // order, without FMA (not enabled here): each lane's contact time is the same double.
 // The records (64 B each) are loaded as two 4 x 4 blocks and transposed.
 template <bool Wrap>
 __attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
-                                               const std::int32_t* cand, int nc,
+                                               std::int32_t* cand, int nc,
                                                const ScanFrame& f, double& best_t,
                                                std::int32_t& best_j) {
   const Sphere& me = f.me;
@@ -110,13 +110,11 @@ __attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
                 never = _mm256_set1_pd(kNever);
   __m256d bt = _mm256_set1_pd(best_t);
   __m256d bj = _mm256_set1_pd(static_cast<double>(best_j));  // indices are exact doubles
+  // a short last group is padded with the first candidate (a repeat cannot change the
+  // earliest): no conditional loads in the loop
+  cand[nc] = cand[nc + 1] = cand[nc + 2] = cand[0];
   for (int q = 0; q < nc; q += 4) {
-    // a short last group is padded with the first candidate (a repeat cannot change the
-    // earliest)
-    const std::int32_t j0 = cand[q];
-    const std::int32_t j1 = q + 1 < nc ? cand[q + 1] : j0;
-    const std::int32_t j2 = q + 2 < nc ? cand[q + 2] : j0;
-    const std::int32_t j3 = q + 3 < nc ? cand[q + 3] : j0;
+    const std::int32_t j0 = cand[q], j1 = cand[q + 1], j2 = cand[q + 2], j3 = cand[q + 3];
     const __m256d a0 = _mm256_load_pd(&P[j0].x), a1 = _mm256_load_pd(&P[j1].x);
     const __m256d a2 = _mm256_load_pd(&P[j2].x), a3 = _mm256_load_pd(&P[j3].x);
     const __m256d b0 = _mm256_load_pd(&P[j0].vy), b1 = _mm256_load_pd(&P[j1].vy);
@@ -170,17 +168,23 @@ __attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
     bt = _mm256_blendv_pd(bt, tp, win);
     bj = _mm256_blendv_pd(bj, jj, win);
   }
-  alignas(32) double lt[4], lj[4];
-  _mm256_store_pd(lt, bt);
-  _mm256_store_pd(lj, bj);
-  double rt = best_t;
-  std::int32_t rj = best_j;
-  for (int l = 0; l < 4; ++l) {
-    const auto j = static_cast<std::int32_t>(lj[l]);
-    if (j >= 0 && better(lt[l], j, rt, rj)) rt = lt[l], rj = j;
-  }
-  best_t = rt;
-  best_j = rj;
+  // Merge the lanes without branches (which lane wins is unpredictable): by (time, index),
+  // a lane with nothing (index -1) after every index; two halving steps leave the earliest
+  // in lane 0.
+  const __m256d none = _mm256_set1_pd(2147483648.0);  // 2^31: after every index
+  __m256d key = _mm256_blendv_pd(bj, none, _mm256_cmp_pd(bj, zero, _CMP_LT_OQ));
+  auto fold = [&](__m256d t2, __m256d k2) __attribute__((target("avx2"))) {
+    const __m256d win = _mm256_or_pd(
+        _mm256_cmp_pd(t2, bt, _CMP_LT_OQ),
+        _mm256_and_pd(_mm256_cmp_pd(t2, bt, _CMP_EQ_OQ), _mm256_cmp_pd(k2, key, _CMP_LT_OQ)));
+    bt = _mm256_blendv_pd(bt, t2, win);
+    key = _mm256_blendv_pd(key, k2, win);
+  };
+  fold(_mm256_permute2f128_pd(bt, bt, 1), _mm256_permute2f128_pd(key, key, 1));
+  fold(_mm256_permute_pd(bt, 0x5), _mm256_permute_pd(key, 0x5));
+  const double k0 = _mm256_cvtsd_f64(key);
+  best_t = _mm256_cvtsd_f64(bt);
+  best_j = k0 < 2147483648.0 ? static_cast<std::int32_t>(k0) : -1;
 }
 
 #endif
@@ -207,7 +211,7 @@ ScanLevel scan_level() {
   return level;
 }
 
-void test_candidates(const Sphere* __restrict P, const std::int32_t* cand, int nc,
+void test_candidates(const Sphere* __restrict P, std::int32_t* cand, int nc,
                      const ScanFrame& f, double& best_t, std::int32_t& best_j) {
   if (nc <= 0) return;
   // most scans do not wrap (Wrap = false: no minimum-image code in the loop)

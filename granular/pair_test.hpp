@@ -26,8 +26,9 @@ enum class ScanLevel { Scalar, Avx2, Avx512 };
 ScanLevel scan_level();
 
 // Fold candidates cand[0..nc) (no -1, not the scanning sphere; repeats allowed) into the
-// running earliest (best_t, best_j); best_j = -1 means "nothing yet".
-void test_candidates(const Sphere* __restrict P, const std::int32_t* cand, int nc,
+// running earliest (best_t, best_j); best_j = -1 means "nothing yet". cand[nc .. nc + 3)
+// must exist: they are overwritten with padding.
+void test_candidates(const Sphere* __restrict P, std::int32_t* cand, int nc,
                      const ScanFrame& f, double& best_t, std::int32_t& best_j);
 
 }  // namespace lf::granular

@@ -213,9 +213,11 @@ void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
   s.advance(i, te);
   s.advance(j, te);
   double rx = s.p[i].x - s.p[j].x, ry = s.p[i].y - s.p[j].y, rz = s.p[i].z - s.p[j].z;
-  if (grid.periodic[0]) rx -= grid.length[0] * std::round(rx / grid.length[0]);
-  if (grid.periodic[1]) ry -= grid.length[1] * std::round(ry / grid.length[1]);
-  if (grid.periodic[2]) rz -= box.lz * std::round(rz / box.lz);
+  // minimum image (the partners touch: |r| is about 1 or about L - 1)
+  auto wrap = [](double r, double L) { return r > 0.5 * L ? r - L : (r < -0.5 * L ? r + L : r); };
+  if (grid.periodic[0]) rx = wrap(rx, grid.length[0]);
+  if (grid.periodic[1]) ry = wrap(ry, grid.length[1]);
+  if (grid.periodic[2]) rz = wrap(rz, box.lz);
   const double inv = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
   rx *= inv, ry *= inv, rz *= inv;
   const double vn = (s.p[i].vx - s.p[j].vx) * rx + (s.p[i].vy - s.p[j].vy) * ry + (s.p[i].vz - s.p[j].vz) * rz;
