@@ -12,9 +12,8 @@ void CellGrid::setup(std::size_t n_spheres) {
   prev.assign(n_spheres, -1);
   for (auto& v : c) v.assign(n_spheres, 0);
   for (int d = 0; d < 3; ++d) {
-    lo_face[d].resize(n[d]);
-    hi_face[d].resize(n[d]);
-    for (int i = 0; i < n[d]; ++i) lo_face[d][i] = face_lo(d, i), hi_face[d][i] = face_hi(d, i);
+    faces[d].resize(2 * static_cast<std::size_t>(n[d]));
+    for (int i = 0; i < n[d]; ++i) faces[d][2 * i] = face_lo(d, i), faces[d][2 * i + 1] = face_hi(d, i);
     around[d].assign(n[d], Around{});
     for (int i = 0; i < n[d]; ++i) {
       Around& a = around[d][i];
@@ -75,8 +74,8 @@ void CellGrid::remove(std::int32_t k) {
 
 std::size_t CellGrid::memory_bytes() const {
   return head.size() * (sizeof(Head) + sizeof(std::uint8_t)) +
-         (lo_face[0].size() + lo_face[1].size() + lo_face[2].size()) *
-             (2 * sizeof(double) + sizeof(Around)) +
+         (faces[0].size() + faces[1].size() + faces[2].size()) * sizeof(double) +
+         (around[0].size() + around[1].size() + around[2].size()) * sizeof(Around) +
          (next_buf.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
 }
 

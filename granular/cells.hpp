@@ -32,8 +32,9 @@ struct CellGrid {
   std::vector<std::int32_t> next_buf;
   std::vector<std::int32_t> prev;   // per sphere: previous in its cell, -1
   std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
-  // per dimension and cell coordinate: face_lo() and face_hi(), tabulated by setup()
-  std::array<std::vector<double>, 3> lo_face, hi_face;
+  // per dimension and cell coordinate c: face_lo() at [2 c], face_hi() at [2 c + 1]
+  // (tabulated by setup(): the face ahead is picked by the velocity's sign, no branch)
+  std::array<std::vector<double>, 3> faces;
   // Per dimension and cell coordinate, tabulated by setup(): the coordinates of the cell
   // and its neighbours (wrapped where periodic, dropped beyond a wall), and the same as
   // runs of consecutive coordinates (one, or two where they wrap), which the pair scan

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <fmt/format.h>
 
 #include "common/error.hpp"
@@ -157,36 +161,52 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
   const Sphere& me = s.p[i];
   // The cell faces ahead, without branches on the signs of the velocities (as likely
   // either way): x and y (and z without gravity) are crossed along a line. An open end
-  // (face at +-inf) or a velocity 0 gives no crossing.
+  // (face at +-inf) or a velocity 0 gives no crossing. SSE2 max/min select as
+  // std::max(0.0, tau) and "tc < t_cell" would, without the jumps a compiler makes of them.
   const int nlin = g == 0.0 ? 3 : 2;
   const double pos[3] = {me.x, me.y, me.z};
   const double vel[3] = {me.vx, me.vy, me.vz};
-  double t_cell = kInf;
+  double t_cell_d = kInf;
   int code = -1;
+#if defined(__SSE2__)
+  __m128d t_cell = _mm_set_sd(kInf);
+  const __m128d zero = _mm_setzero_pd(), tnv = _mm_set_sd(tn), inf = _mm_set_sd(kInf);
   for (int d = 0; d < nlin; ++d) {
     const double v = vel[d];
-    const int c = grid.c[d][i];
-    const bool up = v > 0;
-    const double face = up ? grid.hi_face[d][c] : grid.lo_face[d][c];
-    const double tc = v != 0.0 ? tn + std::max(0.0, (face - pos[d]) / v) : kInf;
-    const bool earlier = tc < t_cell;
-    t_cell = earlier ? tc : t_cell;
-    code = earlier ? 2 * d + static_cast<int>(up) : code;
+    const int up = v > 0;
+    const __m128d vv = _mm_set_sd(v);
+    const double face = grid.faces[d][2 * grid.c[d][i] + up];
+    const __m128d tau = _mm_max_sd(_mm_div_sd(_mm_set_sd(face - pos[d]), vv), zero);
+    const __m128d moving = _mm_cmpneq_sd(vv, zero);
+    const __m128d tc = _mm_or_pd(_mm_and_pd(moving, _mm_add_sd(tnv, tau)), _mm_andnot_pd(moving, inf));
+    const int earlier = _mm_comilt_sd(tc, t_cell);
+    t_cell = _mm_min_sd(tc, t_cell);
+    code += (2 * d + up - code) & -earlier;
   }
+  t_cell_d = _mm_cvtsd_f64(t_cell);
+#else
+  for (int d = 0; d < nlin; ++d) {
+    const double v = vel[d];
+    const int up = v > 0;
+    const double face = grid.faces[d][2 * grid.c[d][i] + up];
+    const double tc = v != 0.0 ? tn + std::max(0.0, (face - pos[d]) / v) : kInf;
+    if (tc < t_cell_d) t_cell_d = tc, code = 2 * d + up;
+  }
+#endif
   if (nlin == 2) {
     const int c = grid.c[2][i];
-    const double hi = grid.hi_face[2][c], lo = grid.lo_face[2][c];
+    const double lo = grid.faces[2][2 * c], hi = grid.faces[2][2 * c + 1];
     if (hi != kInf) {
       const double tau = entering_root(hi - me.z, -me.vz, 0.5 * g);
-      if (tn + tau < t_cell) t_cell = tn + tau, code = 5;
+      if (tn + tau < t_cell_d) t_cell_d = tn + tau, code = 5;
     }
     if (lo != -kInf) {
       const double tau = entering_root(me.z - lo, me.vz, -0.5 * g);
-      if (tn + tau < t_cell) t_cell = tn + tau, code = 4;
+      if (tn + tau < t_cell_d) t_cell_d = tn + tau, code = 4;
     }
   }
   std::int32_t partner = -1;
-  if (t_cell < best) best = t_cell, kind = EventKind::Cell, partner = code;
+  if (t_cell_d < best) best = t_cell_d, kind = EventKind::Cell, partner = code;
   double pair_t;
   std::int32_t pair_j;
   scan_pairs(i, tn, best, pair_t, pair_j);
