@@ -1,120 +1,181 @@
 #pragma once
-// The event calendar: one entry per sphere (its earliest scheduled event), an indexed
-// 4-ary min-heap ordered by (time, sphere). The total order makes the processing order
-// independent of the heap's shape, so a calendar rebuilt from a checkpoint pops the same
-// sequence. update() moves an entry up or down in O(log N); nothing allocates after init.
+// The event calendar: one entry per sphere (its earliest scheduled event), popped in the
+// order of (time, sphere). The total order makes the processing order independent of how
+// the calendar is arranged, so one rebuilt from a checkpoint pops the same sequence.
 //
-// Why 4-ary: nearly every update moves the popped sphere from the root down to a later
-// time, and a 4-ary heap is half as deep as a binary one. Each slot holds its time next to
-// its sphere (16 bytes), and the array is placed so that the four children of a node fill
-// one 64-byte cache line. Sentinel slots after the last (time +inf, index max: after every
-// entry) let the sift take the smallest child without bounds branches, and the pick is
-// arithmetic, not a jump.
+// Arrangement (after the calendar of Smallenburg's EDMD, a sorted structure for the near
+// future and unsorted lists beyond; the idea goes back to Brown's calendar queues): time is
+// cut into buckets of width w. The spheres of the current bucket sit in a small sorted
+// heap (near_heap.hpp); those of the next M - 1 buckets in one unsorted, doubly linked list
+// per bucket (a ring of M lists); later ones, and +inf, in an overflow list. Most updates
+// move the popped sphere from the heap to a list, O(1), so the cost per event no longer
+// grows with log N, and the part that is sorted stays small enough for the L1 cache: for
+// 24000 spheres the binary-heap-like 4-ary calendar before this one spent most of its time
+// waiting on memory. When the current bucket runs dry, the next non-empty one is poured
+// into the heap; when the ring runs dry, a new window starts at the earliest overflow
+// entry, and w is set again from the event rate seen (about kPerBucket events per bucket).
+// None of this changes the order: the heap holds exactly the entries whose bucket index is
+// at most the current one, and a bucket index is a monotone function of the time.
+// Nothing allocates after init().
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <new>
 #include <vector>
+
+#include "granular/near_heap.hpp"
 
 namespace lf::granular {
 
 class EventQueue {
  public:
   void init(std::size_t n, const double* times) {
-    n_ = static_cast<std::int32_t>(n);
-    // slot s of the heap lives at buf_[s + kShift]: the children 4p+1 .. 4p+4 start at
-    // buf_[4 (p + 1)], a multiple of four entries
-    buf_.assign(n + kShift + 4 * kArity, Entry{kNone, std::numeric_limits<std::int32_t>::max()});
-    pos_.resize(n);
-    Entry* h = heap();
+    std::size_t m = 64;
+    while (m < 2 * n / kPerBucket) m <<= 1;  // the ring spans about twice a sphere's interval
+    ring_ = static_cast<std::int32_t>(m);
+    mask_ = static_cast<std::int64_t>(m) - 1;
+    head_.assign(m + 1, -1);  // [ring_] is the overflow list
+    nodes_.assign(n, QueueNode{0.0, -1, -1, 0});
+    heap_.init(n, nodes_.data());
+    ring_count_ = 0;
+    cur_ = -kInf, win_end_ = -kInf;  // everything into the overflow list first
+    double t_min = kInf, sum = 0;
+    std::size_t finite = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      h[k] = Entry{times[k], static_cast<std::int32_t>(k)};
-      pos_[k] = static_cast<std::int32_t>(k);
+      nodes_[k].t = times[k];
+      link(static_cast<std::int32_t>(k), ring_);
+      if (std::isfinite(times[k])) t_min = std::min(t_min, times[k]), sum += times[k], ++finite;
     }
-    for (std::int32_t k = n_ / kArity + 1; k-- > 0;)
-      if (k < n_) down(k, h[k]);
+    // first width: each sphere's event is about its mean residual time ahead, so events
+    // come at a rate of finite / residual
+    const double residual = finite ? sum / static_cast<double>(finite) - t_min : 0.0;
+    set_width(residual > 0 ? kPerBucket * residual / static_cast<double>(finite) : 1.0);
+    entered_ = 0;
+    span_start_ = t_min;
+    rewindow();
   }
-  std::int32_t top() const { return heap()[0].k; }
-  double top_time() const { return heap()[0].t; }
-  double time(std::int32_t k) const { return heap()[pos_[k]].t; }
-  bool empty() const { return n_ == 0; }
+  std::int32_t top() const { return heap_.top(); }
+  double top_time() const { return heap_.top_time(); }
+  double time(std::int32_t k) const { return nodes_[k].t; }
+  bool empty() const { return nodes_.empty(); }
   void update(std::int32_t k, double t) {
-    const std::int32_t p = pos_[k];
-    const double old = heap()[p].t;
-    const Entry e{t, k};
-    if (t < old)
-      up(p, e);
-    else
-      down(p, e);
+    QueueNode& nd = nodes_[k];
+    const double b = bucket(t);
+    if (nd.loc >= 0) {
+      nd.t = t;
+      if (b <= cur_) {  // stays in the current bucket (then the heap is not empty)
+        heap_.update(k);
+        return;
+      }
+      heap_.erase(k);
+      link(k, list_of(b));
+    } else {
+      unlink(k);
+      nd.t = t;
+      place(k, b);
+    }
+    if (heap_.empty()) refill();
   }
   std::size_t memory_bytes() const {
-    return buf_.size() * sizeof(Entry) + pos_.size() * sizeof(std::int32_t);
+    return nodes_.size() * sizeof(QueueNode) + heap_.memory_bytes() +
+           head_.size() * sizeof(std::int32_t);
   }
 
  private:
-  static constexpr int kArity = 4;
-  static constexpr std::size_t kShift = 3;
-  static constexpr double kNone = std::numeric_limits<double>::infinity();
-  struct Entry {
-    double t;
-    std::int32_t k;
-  };
-  // 64-byte aligned storage, so that a node's children share one cache line
-  template <class T>
-  struct Aligned {
-    using value_type = T;
-    Aligned() = default;
-    template <class U>
-    Aligned(const Aligned<U>&) noexcept {}
-    T* allocate(std::size_t n) {
-      return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64}));
-    }
-    void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t{64}); }
-    bool operator==(const Aligned&) const { return true; }
-  };
-  Entry* heap() { return buf_.data() + kShift; }
-  const Entry* heap() const { return buf_.data() + kShift; }
-  // Equal times (rare: two spheres predicting their common pair, or both at +inf) fall
-  // back to the index; the common case is one compare feeding the arithmetic pick.
-  static bool less(const Entry& a, const Entry& b) {
-    if (a.t != b.t) [[likely]]
-      return a.t < b.t;
-    return a.k < b.k;
+  static constexpr std::size_t kPerBucket = 16;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  void set_width(double w) {
+    w_ = w;
+    inv_w_ = 1.0 / w;
   }
-  // Sift entry e, to be placed at slot p, towards the root.
-  void up(std::int32_t p, Entry e) {
-    Entry* h = heap();
-    while (p > 0) {
-      const std::int32_t parent = (p - 1) / kArity;
-      if (!less(e, h[parent])) break;
-      h[p] = h[parent];
-      pos_[h[p].k] = p;
-      p = parent;
-    }
-    h[p] = e;
-    pos_[e.k] = p;
+  double bucket(double t) const { return std::floor(t * inv_w_); }  // +inf stays +inf
+  // the list of a bucket after the current one: its ring slot, or the overflow list
+  std::int32_t list_of(double b) const {
+    return b < win_end_ ? static_cast<std::int32_t>(static_cast<std::int64_t>(b) & mask_) : ring_;
   }
-  // Sift entry e, to be placed at slot p, towards the leaves.
-  void down(std::int32_t p, Entry e) {
-    Entry* h = heap();
-    while (true) {
-      const std::int32_t first = kArity * p + 1;
-      if (first >= n_) break;
-      // the smallest of the four (slots past the last are sentinels)
-      const std::int32_t a = first + static_cast<std::int32_t>(less(h[first + 1], h[first]));
-      const std::int32_t b = first + 2 + static_cast<std::int32_t>(less(h[first + 3], h[first + 2]));
-      const std::int32_t child = a + (b - a) * static_cast<std::int32_t>(less(h[b], h[a]));
-      if (!less(h[child], e)) break;
-      h[p] = h[child];
-      pos_[h[p].k] = p;
-      p = child;
+  void place(std::int32_t k, double b) {
+    if (b <= cur_) {
+      heap_.insert(k);
+      ++entered_;
+    } else {
+      link(k, list_of(b));
     }
-    h[p] = e;
-    pos_[e.k] = p;
   }
-  std::int32_t n_ = 0;
-  std::vector<Entry, Aligned<Entry>> buf_;
-  std::vector<std::int32_t> pos_;
+  void link(std::int32_t k, std::int32_t s) {
+    QueueNode& nd = nodes_[k];
+    const std::int32_t h = head_[s];
+    nd.prev = -1, nd.next = h, nd.loc = -s - 1;
+    if (h >= 0) nodes_[h].prev = k;
+    head_[s] = k;
+    ring_count_ += s < ring_;
+  }
+  void unlink(std::int32_t k) {
+    const QueueNode& nd = nodes_[k];
+    const std::int32_t s = -nd.loc - 1;
+    if (nd.prev >= 0)
+      nodes_[nd.prev].next = nd.next;
+    else
+      head_[s] = nd.next;
+    if (nd.next >= 0) nodes_[nd.next].prev = nd.prev;
+    ring_count_ -= s < ring_;
+  }
+  // The heap ran dry: pour in the next non-empty bucket (or start a new window).
+  void refill() {
+    while (heap_.empty()) {
+      if (ring_count_ > 0) {
+        cur_ += 1.0;
+        const auto s = static_cast<std::int32_t>(static_cast<std::int64_t>(cur_) & mask_);
+        for (std::int32_t k = head_[s]; k >= 0;) {
+          const std::int32_t next = nodes_[k].next;
+          heap_.insert(k);
+          --ring_count_, ++entered_;
+          k = next;
+        }
+        head_[s] = -1;
+      } else if (head_[ring_] >= 0) {
+        rewindow();
+      } else {
+        return;  // no entries at all
+      }
+    }
+  }
+  // Heap and ring are empty: the window starts again at the earliest overflow entry. The
+  // width is set again from the events that entered the heap since it was last set, once
+  // there are enough of them to say.
+  void rewindow() {
+    double t_min = kInf;
+    for (std::int32_t k = head_[ring_]; k >= 0; k = nodes_[k].next) t_min = std::min(t_min, nodes_[k].t);
+    if (!std::isfinite(span_start_)) span_start_ = t_min;  // (began with every time at +inf)
+    const double span = t_min - span_start_;
+    if (entered_ >= static_cast<std::int64_t>(ring_) && span > 0 && std::isfinite(span)) {
+      set_width(static_cast<double>(kPerBucket) * span / static_cast<double>(entered_));
+      entered_ = 0;
+      span_start_ = t_min;
+    }
+    cur_ = bucket(t_min);
+    win_end_ = cur_ + static_cast<double>(ring_);
+    std::int32_t k = head_[ring_];
+    head_[ring_] = -1;
+    while (k >= 0) {
+      const std::int32_t next = nodes_[k].next;
+      place(k, bucket(nodes_[k].t));
+      k = next;
+    }
+  }
+
+  std::vector<QueueNode> nodes_;
+  NearHeap heap_;
+  std::vector<std::int32_t> head_;  // first sphere of each ring list, then of the overflow
+  std::int32_t ring_ = 64;
+  std::int64_t mask_ = 63;
+  std::int32_t ring_count_ = 0;  // entries in the ring lists
+  double w_ = 1, inv_w_ = 1;
+  double cur_ = 0;      // bucket index of the heap's entries (those with index <= cur_)
+  double win_end_ = 0;  // ring: indices in (cur_, win_end_); overflow: the rest
+  std::int64_t entered_ = 0;  // entries that joined the heap since the width was set
+  double span_start_ = 0;     // the earliest event time when it was set
 };
 
 }  // namespace lf::granular

@@ -1,7 +1,11 @@
 // The calendar against a brute-force one: after any sequence of updates, top() is the
-// (time, sphere)-smallest entry, found here by a linear search over a plain array.
+// (time, sphere)-smallest entry, found here by a linear search over a plain array. The
+// sequences drive the calendar through all its arrangements: ties within a bucket, events
+// far beyond the ring (the overflow list), +inf, new windows, and event rates that change
+// by orders of magnitude (the bucket width set again).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -55,6 +59,40 @@ TEST(EventQueue, TopIsTheEarliestByTimeThenIndex) {
   // sizes around powers of four and their neighbours (partly filled last levels)
   for (std::size_t n : {1u, 2u, 3u, 4u, 5u, 6u, 16u, 17u, 21u, 22u, 64u, 85u, 86u, 1000u, 4000u})
     check_sequence(n, static_cast<std::uint32_t>(n));
+}
+
+// Continuous times, as in a run: each update puts the top (or a random other sphere) an
+// exponential time ahead, at a mean that jumps between 1e-4 and 1e3 every few thousand
+// steps; now and then far ahead (many windows) or at +inf.
+void check_rates(std::size_t n, std::uint32_t seed, bool start_at_inf) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::exponential_distribution<double> ex(1.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> t(n);
+  for (auto& x : t) x = start_at_inf ? inf : ex(gen);
+  EventQueue q;
+  q.init(n, t.data());
+  double now = 0, mean = 1.0;
+  for (int step = 0; step < 30000; ++step) {
+    if (step % 3000 == 0) mean = std::pow(10.0, std::floor(u(gen) * 8.0) - 4.0);
+    const std::int32_t want = brute_top(t);
+    ASSERT_EQ(q.top(), want) << "n = " << n << ", step " << step;
+    ASSERT_EQ(q.top_time(), t[want]);
+    if (t[want] != inf) now = t[want];
+    const double r = u(gen);
+    const auto k = r < 0.3 ? static_cast<std::int32_t>(gen() % n) : want;
+    t[k] = r > 0.995 ? inf : now + (r > 0.98 ? 1e4 * mean : mean) * ex(gen);
+    q.update(k, t[k]);
+    ASSERT_EQ(q.time(k), t[k]);
+  }
+}
+
+TEST(EventQueue, FollowsChangingRatesAcrossWindows) {
+  for (std::size_t n : {1u, 3u, 50u, 1000u, 5000u}) {
+    check_rates(n, static_cast<std::uint32_t>(n + 7), false);
+    check_rates(n, static_cast<std::uint32_t>(n + 11), true);
+  }
 }
 
 TEST(EventQueue, InitOrdersAnyInput) {
