@@ -154,6 +154,9 @@ class EventQueue {
       entered_ = 0;
       span_start_ = t_min;
     }
+    // Bucket indices must stay exact integers (below 2^53, or cur_ + 1 would not advance):
+    // no width finer than 2^-40 of the time, far below any event rate a run can have.
+    if (std::isfinite(t_min) && w_ < std::abs(t_min) * 0x1p-40) set_width(std::abs(t_min) * 0x1p-40);
     cur_ = bucket(t_min);
     win_end_ = cur_ + static_cast<double>(ring_);
     std::int32_t k = head_[ring_];

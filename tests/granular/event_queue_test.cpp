@@ -95,6 +95,48 @@ TEST(EventQueue, FollowsChangingRatesAcrossWindows) {
   }
 }
 
+// Events piling up at one instant, as in an inelastic collapse: intervals shrinking by 0.7
+// until the time no longer advances at all. The calendar must stay correct and never
+// stall (bucket indices must stay exact integers however fine the rate makes the width).
+TEST(EventQueue, EventsPilingUpAtOneInstant) {
+  const std::size_t n = 8;
+  std::vector<double> t(n);
+  for (std::size_t k = 0; k < n; ++k) t[k] = 100.0 + static_cast<double>(k);
+  EventQueue q;
+  q.init(n, t.data());
+  double gap = 1.0;
+  for (int step = 0; step < 30000; ++step) {
+    const std::int32_t want = brute_top(t);
+    ASSERT_EQ(q.top(), want) << "step " << step;
+    ASSERT_EQ(q.top_time(), t[want]);
+    gap *= 0.7;
+    t[want] += gap;
+    q.update(want, t[want]);
+  }
+}
+
+// Events a few ulps apart for many windows: the width the rate asks for is below the
+// resolution of the times, and the bucket indices must still advance.
+TEST(EventQueue, EventsUlpsApart) {
+  for (std::size_t n : {16u, 600u}) {
+    std::mt19937 gen(static_cast<std::uint32_t>(n));
+    std::vector<double> t(n);
+    for (std::size_t k = 0; k < n; ++k) t[k] = 1000.0 + 1e-3 * static_cast<double>(k);
+    EventQueue q;
+    q.init(n, t.data());
+    for (int step = 0; step < 30000; ++step) {
+      const std::int32_t want = brute_top(t);
+      ASSERT_EQ(q.top(), want) << "n = " << n << ", step " << step;
+      ASSERT_EQ(q.top_time(), t[want]);
+      double next = t[want];
+      for (int u = static_cast<int>(gen() % 4); u-- > 0;)
+        next = std::nextafter(next, std::numeric_limits<double>::infinity());
+      t[want] = step < 2000 ? next + 1e-9 : next;
+      q.update(want, t[want]);
+    }
+  }
+}
+
 TEST(EventQueue, InitOrdersAnyInput) {
   for (std::size_t n : {7u, 100u, 4096u}) {
     std::vector<double> t(n);
