@@ -9,9 +9,9 @@
 // heap (near_heap.hpp); those of the next M - 1 buckets in one unsorted, doubly linked list
 // per bucket (a ring of M lists); later ones, and +inf, in an overflow list. Most updates
 // move the popped sphere from the heap to a list, O(1), so the cost per event no longer
-// grows with log N, and the part that is sorted stays small enough for the L1 cache: for
-// 24000 spheres the binary-heap-like 4-ary calendar before this one spent most of its time
-// waiting on memory. When the current bucket runs dry, the next non-empty one is poured
+// grows with log N, and the part that is sorted stays small enough for the L1 cache (the
+// 4-ary heap of all spheres it replaced sifted through seven levels for 24000 spheres, the
+// lower ones out of cache). When the current bucket runs dry, the next non-empty one is poured
 // into the heap; when the ring runs dry, a new window starts at the earliest overflow
 // entry, and w is set again from the event rate seen (about kPerBucket events per bucket).
 // None of this changes the order: the heap holds exactly the entries whose bucket index is
