@@ -30,6 +30,14 @@ namespace lf::granular {
 
 class EventQueue {
  public:
+  // The heap points into nodes_: a copy would write into the original's nodes. A move keeps
+  // the vector's buffer, so the pointer stays right.
+  EventQueue() = default;
+  EventQueue(const EventQueue&) = delete;
+  EventQueue& operator=(const EventQueue&) = delete;
+  EventQueue(EventQueue&&) noexcept = default;
+  EventQueue& operator=(EventQueue&&) noexcept = default;
+
   void init(std::size_t n, const double* times) {
     std::size_t m = 64;
     while (m < 2 * n / kPerBucket) m <<= 1;  // the ring spans about twice a sphere's interval

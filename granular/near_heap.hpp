@@ -32,7 +32,6 @@ class NearHeap {
     buf_.assign(capacity + kShift + 4 * kArity, kSentinel);
   }
   bool empty() const { return n_ == 0; }
-  std::int32_t size() const { return n_; }
   std::int32_t top() const { return heap()[0].k; }
   double top_time() const { return heap()[0].t; }
   // Sphere k (time nodes[k].t) joins.
