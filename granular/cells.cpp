@@ -10,7 +10,6 @@ void CellGrid::setup(std::size_t n_spheres) {
   more.assign(head.size(), 0);
   next_buf.assign(n_spheres + 1, -1);
   prev.assign(n_spheres, -1);
-  for (auto& v : c) v.assign(n_spheres, 0);
   for (int d = 0; d < 3; ++d) {
     faces[d].resize(2 * static_cast<std::size_t>(n[d]));
     for (int i = 0; i < n[d]; ++i) faces[d][2 * i] = face_lo(d, i), faces[d][2 * i + 1] = face_hi(d, i);
@@ -42,11 +41,7 @@ int CellGrid::coord(int d, double pos) const {
   return i;
 }
 
-void CellGrid::insert(std::int32_t k, int ix, int iy, int iz) {
-  c[0][k] = ix;
-  c[1][k] = iy;
-  c[2][k] = iz;
-  const int id = cell_id(ix, iy, iz);
+void CellGrid::insert(std::int32_t k, int id) {
   const std::int32_t h = head[id].first;
   std::int32_t* next = this->next();
   next[k] = h;
@@ -56,10 +51,9 @@ void CellGrid::insert(std::int32_t k, int ix, int iy, int iz) {
   head[id] = Head{k, h};
 }
 
-void CellGrid::remove(std::int32_t k) {
+void CellGrid::remove(std::int32_t k, int id) {
   std::int32_t* next = this->next();
   const std::int32_t p = prev[k], nx = next[k];
-  const int id = cell_of(k);
   if (p >= 0)
     next[p] = nx;
   else
@@ -76,7 +70,7 @@ std::size_t CellGrid::memory_bytes() const {
   return head.size() * (sizeof(Head) + sizeof(std::uint8_t)) +
          (faces[0].size() + faces[1].size() + faces[2].size()) * sizeof(double) +
          (around[0].size() + around[1].size() + around[2].size()) * sizeof(Around) +
-         (next_buf.size() + prev.size() + 3 * c[0].size()) * sizeof(std::int32_t);
+         (next_buf.size() + prev.size()) * sizeof(std::int32_t);
 }
 
 }  // namespace lf::granular

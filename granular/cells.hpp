@@ -4,7 +4,8 @@
 // extends down to -infinity and, for the open-top box, the top row of each column extends
 // up to +infinity: the overflow region for high flyers (they keep their column, so the
 // neighbour search stays local). Membership is logical: a sphere's cell changes only at
-// its cell-crossing events, never by re-binning a rounded position.
+// its cell-crossing events, never by re-binning a rounded position. Which cell a sphere is
+// in is kept by the caller (Sphere::cell), not here: the grid holds the cells' lists.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -31,7 +32,6 @@ struct CellGrid {
   // none" is none (remove() refreshes a cell's Head without branching on its size)
   std::vector<std::int32_t> next_buf;
   std::vector<std::int32_t> prev;   // per sphere: previous in its cell, -1
-  std::array<std::vector<std::int32_t>, 3> c;  // per sphere: cell coordinates
   // per dimension and cell coordinate c: face_lo() at [2 c], face_hi() at [2 c + 1]
   // (tabulated by setup(): the face ahead is picked by the velocity's sign, no branch)
   std::array<std::vector<double>, 3> faces;
@@ -50,11 +50,18 @@ struct CellGrid {
   int cell_id(int ix, int iy, int iz) const { return (iz * n[1] + iy) * n[0] + ix; }
   const std::int32_t* next() const { return next_buf.data() + 1; }  // next()[-1] == -1
   std::int32_t* next() { return next_buf.data() + 1; }
-  int cell_of(std::size_t k) const { return cell_id(c[0][k], c[1][k], c[2][k]); }
+  // The coordinates of cell `id` (cell_id's inverse).
+  std::array<int, 3> coords(int id) const {
+    const int nxy = n[0] * n[1];
+    const int iz = id / nxy, rest = id - iz * nxy;
+    const int iy = rest / n[0];
+    return {rest - iy * n[0], iy, iz};
+  }
   // Bin a position (used only to place spheres initially or on restore).
   int coord(int d, double pos) const;
-  void insert(std::int32_t k, int ix, int iy, int iz);
-  void remove(std::int32_t k);
+  // Sphere k joins / leaves cell `id` (the caller records which cell it is in).
+  void insert(std::int32_t k, int id);
+  void remove(std::int32_t k, int id);
   // Lower and upper face of sphere k's cell along d (+-inf for the open ends).
   double face_lo(int d, int i) const {
     if (i == 0 && !periodic[d]) return -std::numeric_limits<double>::infinity();

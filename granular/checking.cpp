@@ -27,8 +27,9 @@ void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
   }
   // its cell must hold it (logical membership vs position; 1e-9 slack for the faces)
   const double pos[3] = {xi, yi, zi};
+  const auto ci = grid.coords(s.p[i].cell);
   for (int d = 0; d < 3; ++d) {
-    const int c = grid.c[d][i];
+    const int c = ci[d];
     const double lo = grid.face_lo(d, c), hi = grid.face_hi(d, c);
     double p = pos[d];
     if (grid.periodic[d] && p < lo - 0.5 * grid.length[d]) p += grid.length[d];
@@ -36,7 +37,6 @@ void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
       throw RunError(fmt::format("check: sphere {} outside its cell along dim {} at t = {:.17g} "
                                  "({:.17g} not in [{:.17g}, {:.17g}])", i, d, at, p, lo, hi));
   }
-  const int ci[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {

@@ -5,6 +5,7 @@
 // (in index order) predict the same events.
 #include <bit>
 #include <cstring>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -47,23 +48,36 @@ void Simulation::save_checkpoint(H5Writer& out, const std::string& group) const 
   real("vy", m.s.column(&Sphere::vy), "v_y at the sphere's own time");
   real("vz", m.s.column(&Sphere::vz), "v_z at the sphere's own time");
   real("t", m.s.column(&Sphere::t), "the sphere's own time");
-  real("last_collision", m.s.last_collision, "time of the sphere's last collision (TC model)");
+  auto column = [&](auto field) {
+    std::vector<std::remove_cvref_t<decltype(m.ev[0].*field)>> v(n);
+    for (std::size_t k = 0; k < n; ++k) v[k] = m.ev[k].*field;
+    return v;
+  };
+  real("last_collision", column(&Pending::last_collision), "time of the sphere's last collision (TC model)");
   integer("counter", to_i64(m.s.column(&Sphere::counter)), "collisions of the sphere (invalidation counter)");
-  integer("cell_x", to_i64(m.grid.c[0]), "cell coordinate x");
-  integer("cell_y", to_i64(m.grid.c[1]), "cell coordinate y");
-  integer("cell_z", to_i64(m.grid.c[2]), "cell coordinate z");
+  {
+    std::vector<std::int64_t> cell[3];
+    for (auto& c : cell) c.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto c = m.grid.coords(m.s.p[k].cell);
+      for (int d = 0; d < 3; ++d) cell[d][k] = c[d];
+    }
+    integer("cell_x", cell[0], "cell coordinate x");
+    integer("cell_y", cell[1], "cell coordinate y");
+    integer("cell_z", cell[2], "cell coordinate z");
+  }
   std::vector<double> times(n);
   std::vector<std::int64_t> kinds(n), lkinds(n);
   for (std::size_t k = 0; k < n; ++k) {
     times[k] = m.queue.time(static_cast<std::int32_t>(k));
-    kinds[k] = static_cast<std::int64_t>(m.ev_kind[k]);
-    lkinds[k] = static_cast<std::int64_t>(m.loc_kind[k]);
+    kinds[k] = static_cast<std::int64_t>(m.ev[k].kind);
+    lkinds[k] = static_cast<std::int64_t>(m.ev[k].loc_kind);
   }
   real("event_time", times, "time of the sphere's scheduled event");
   integer("event_kind", kinds, "kind of the scheduled event (EventKind)");
-  integer("event_partner", to_i64(m.ev_partner), "partner (pair) or face code (cell)");
-  integer("event_count", to_i64(m.ev_count), "partner's counter when the pair event was predicted");
-  real("local_time", m.loc_time, "cached floor/wall event time");
+  integer("event_partner", to_i64(column(&Pending::partner)), "partner (pair) or face code (cell)");
+  integer("event_count", to_i64(column(&Pending::count)), "partner's counter when the pair event was predicted");
+  real("local_time", column(&Pending::loc_time), "cached floor/wall event time");
   integer("local_kind", lkinds, "cached floor/wall event kind");
 
   const auto rs = m.rng.state();
@@ -116,7 +130,10 @@ Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string
       for (std::size_t k = 0; k < n; ++k) m.s.p[k].*field = col[k];
     }
   }
-  real("last_collision", m.s.last_collision);
+  m.ev.assign(n, Pending{});
+  std::vector<double> col;
+  real("last_collision", col);
+  for (std::size_t k = 0; k < n; ++k) m.ev[k].last_collision = col[k];
   const auto cnt = integer("counter");
   for (std::size_t k = 0; k < n; ++k) m.s.p[k].counter = static_cast<std::uint32_t>(cnt[k]);
   for (int d = 0; d < 3; ++d) {
@@ -127,20 +144,25 @@ Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string
   }
   m.grid.setup(n);
   const auto cx = integer("cell_x"), cy = integer("cell_y"), cz = integer("cell_z");
-  for (std::size_t k = 0; k < n; ++k)
-    m.grid.insert(static_cast<std::int32_t>(k), static_cast<int>(cx[k]), static_cast<int>(cy[k]),
-                  static_cast<int>(cz[k]));
+  for (std::size_t k = 0; k < n; ++k) {
+    for (const auto& [c, d] : {std::pair{cx[k], 0}, {cy[k], 1}, {cz[k], 2}})
+      if (c < 0 || c >= m.grid.n[d])
+        throw InputError(fmt::format("{}: {}/cell_{} of sphere {} is {}, outside [0, {})",
+                                     in.path().string(), group, "xyz"[d], k, c, m.grid.n[d]));
+    m.s.p[k].cell = m.grid.cell_id(static_cast<int>(cx[k]), static_cast<int>(cy[k]), static_cast<int>(cz[k]));
+    m.grid.insert(static_cast<std::int32_t>(k), m.s.p[k].cell);
+  }
   std::vector<double> times;
   real("event_time", times);
-  real("local_time", m.loc_time);
+  real("local_time", col);
+  for (std::size_t k = 0; k < n; ++k) m.ev[k].loc_time = col[k];
   const auto kinds = integer("event_kind"), partners = integer("event_partner"),
              counts = integer("event_count"), lkinds = integer("local_kind");
-  m.ev_kind.resize(n), m.ev_partner.resize(n), m.ev_count.resize(n), m.loc_kind.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    m.ev_kind[k] = static_cast<EventKind>(kinds[k]);
-    m.ev_partner[k] = static_cast<std::int32_t>(partners[k]);
-    m.ev_count[k] = static_cast<std::uint32_t>(counts[k]);
-    m.loc_kind[k] = static_cast<EventKind>(lkinds[k]);
+    m.ev[k].kind = static_cast<EventKind>(kinds[k]);
+    m.ev[k].partner = static_cast<std::int32_t>(partners[k]);
+    m.ev[k].count = static_cast<std::uint32_t>(counts[k]);
+    m.ev[k].loc_kind = static_cast<EventKind>(lkinds[k]);
   }
   m.queue.init(n, times.data());
   m.t = reals[0], m.e_initial = reals[1], m.floor_work = reals[2], m.dissipated = reals[3];

@@ -24,6 +24,20 @@ inline constexpr std::string_view event_kind_name(EventKind k) {
   return names[static_cast<int>(k)];
 }
 
+// Per sphere, what the event loop keeps besides its trajectory: the scheduled event, the
+// cached local (floor/wall) event and the TC clock. One 32-byte record, so that an event
+// brings one cache line per sphere where six arrays brought six (in the wide bed most of
+// them come from outside the L2 cache).
+struct alignas(32) Pending {
+  double loc_time;         // cached floor/wall/recheck event: valid until the trajectory changes
+  double last_collision;   // time of the sphere's last collision (TC model)
+  std::int32_t partner;    // pair: partner; cell: 2 * dim + (up ? 1 : 0)
+  std::uint32_t count;     // pair: the partner's counter when predicted
+  EventKind kind;          // the scheduled event
+  EventKind loc_kind;      // the cached local event's kind
+};
+static_assert(sizeof(Pending) == 32, "two records per cache line");
+
 inline constexpr bool is_collision(EventKind k) {
   return k == EventKind::Pair || k == EventKind::WallX || k == EventKind::WallY ||
          k == EventKind::Floor;

@@ -117,7 +117,6 @@ void Simulation::Impl::initial_state() {
   }
   for (std::size_t k = 0; k < n; ++k) {
     s.p[k].t = 0.0;
-    s.last_collision[k] = -std::numeric_limits<double>::infinity();
     s.p[k].counter = 0;
   }
   rng = vel_rng;  // the generator's state travels with checkpoints
@@ -144,9 +143,10 @@ void Simulation::Impl::initial_state() {
   if (cells > 200000000)
     throw InputError(fmt::format("{}: cells.height: the cell grid would have {} cells", scene.origin(), cells));
   grid.setup(n);
-  for (std::size_t k = 0; k < n; ++k)
-    grid.insert(static_cast<std::int32_t>(k), grid.coord(0, s.p[k].x), grid.coord(1, s.p[k].y),
-                grid.coord(2, s.p[k].z));
+  for (std::size_t k = 0; k < n; ++k) {
+    s.p[k].cell = grid.cell_id(grid.coord(0, s.p[k].x), grid.coord(1, s.p[k].y), grid.coord(2, s.p[k].z));
+    grid.insert(static_cast<std::int32_t>(k), s.p[k].cell);
+  }
 }
 
 }  // namespace lf::granular

@@ -27,9 +27,8 @@ struct Stencil {
   const CellGrid::Around *x, *y, *z;
 };
 
-Stencil stencil_of(const CellGrid& grid, std::int32_t i) {
-  return {&grid.around[0][grid.c[0][i]], &grid.around[1][grid.c[1][i]],
-          &grid.around[2][grid.c[2][i]]};
+Stencil stencil_of(const CellGrid& grid, const std::array<int, 3>& c) {
+  return {&grid.around[0][c[0]], &grid.around[1][c[1]], &grid.around[2][c[2]]};
 }
 
 // Collects candidates and tests a batch when it is nearly full.
@@ -121,8 +120,8 @@ __attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
 
 }  // namespace
 
-void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
-                                  std::int32_t& best_j) const {
+void Simulation::Impl::scan_pairs(std::int32_t i, const std::array<int, 3>& ci, double tn,
+                                  double cut, double& best_t, std::int32_t& best_j) const {
   ScanFrame f;
   f.me = s.p[i];
   f.tn = tn, f.g = g, f.hg = 0.5 * g;
@@ -130,12 +129,12 @@ void Simulation::Impl::scan_pairs(std::int32_t i, double tn, double cut, double&
   // of a periodic dimension); elsewhere every candidate is within two cells and the
   // wrap would leave its separation as it is.
   auto wraps = [&](int d) {
-    return grid.periodic[d] && (grid.c[d][i] == 0 || grid.c[d][i] == grid.n[d] - 1);
+    return grid.periodic[d] && (ci[d] == 0 || ci[d] == grid.n[d] - 1);
   };
   f.px = wraps(0), f.py = wraps(1), f.pz = wraps(2);
   f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
   f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
-  const Stencil st = stencil_of(grid, i);
+  const Stencil st = stencil_of(grid, ci);
   Batch b(s.p.data(), f, cut);
 #if defined(LF_GATHER_AVX512)
   if (scan_level() == ScanLevel::Avx512)

@@ -102,16 +102,17 @@ void Simulation::Impl::configure() {
     grid.length[d] = L[d];
   }
   s.resize(static_cast<std::size_t>(n));
+  ev.assign(static_cast<std::size_t>(n),
+            Pending{kInf, -kInf, -1, 0, EventKind::None, EventKind::None});
   s.g = g;
 }
 
 void Simulation::Impl::schedule_all() {
   const std::size_t n = s.size();
-  ev_kind.assign(n, EventKind::None);
-  ev_partner.assign(n, -1);
-  ev_count.assign(n, 0);
-  loc_time.assign(n, kInf);
-  loc_kind.assign(n, EventKind::None);
+  for (Pending& e : ev) {  // (the TC clocks keep their times)
+    e.partner = -1, e.count = 0, e.kind = EventKind::None;
+    e.loc_time = kInf, e.loc_kind = EventKind::None;
+  }
   std::vector<double> times(n);
   for (std::size_t k = 0; k < n; ++k) predict_local(static_cast<std::int32_t>(k));
   for (std::size_t k = 0; k < n; ++k) times[k] = predict(static_cast<std::int32_t>(k), s.p[k].t);
@@ -148,16 +149,16 @@ void Simulation::Impl::predict_local(std::int32_t i, bool full) {
                             : drive->bound_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g);
     if (h.t < best) best = h.t, kind = h.recheck ? EventKind::Recheck : EventKind::Floor;
   }
-  loc_time[i] = best;
-  loc_kind[i] = kind;
+  ev[i].loc_time = best;
+  ev[i].loc_kind = kind;
 }
 
 // Earliest event of sphere i, whose coordinates are at time tn (s.p[i].t == tn): its local
 // event, its next cell crossing or a pair contact; ties go to the local event, then to the
 // crossing, then to the pair with the smaller partner index.
 double Simulation::Impl::predict(std::int32_t i, double tn) {
-  double best = loc_time[i];
-  EventKind kind = loc_kind[i];
+  double best = ev[i].loc_time;
+  EventKind kind = ev[i].loc_kind;
   const Sphere& me = s.p[i];
   // The cell faces ahead, without branches on the signs of the velocities (as likely
   // either way): x and y (and z without gravity) are crossed along a line. An open end
@@ -166,6 +167,7 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
   const int nlin = g == 0.0 ? 3 : 2;
   const double pos[3] = {me.x, me.y, me.z};
   const double vel[3] = {me.vx, me.vy, me.vz};
+  const std::array<int, 3> ci = grid.coords(me.cell);
   double t_cell_d = kInf;
   int code = -1;
 #if defined(__SSE2__)
@@ -175,7 +177,7 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
     const double v = vel[d];
     const int up = v > 0;
     const __m128d vv = _mm_set_sd(v);
-    const double face = grid.faces[d][2 * grid.c[d][i] + up];
+    const double face = grid.faces[d][2 * ci[d] + up];
     const __m128d tau = _mm_max_sd(_mm_div_sd(_mm_set_sd(face - pos[d]), vv), zero);
     const __m128d moving = _mm_cmpneq_sd(vv, zero);
     const __m128d tc = _mm_or_pd(_mm_and_pd(moving, _mm_add_sd(tnv, tau)), _mm_andnot_pd(moving, inf));
@@ -188,13 +190,13 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
   for (int d = 0; d < nlin; ++d) {
     const double v = vel[d];
     const int up = v > 0;
-    const double face = grid.faces[d][2 * grid.c[d][i] + up];
+    const double face = grid.faces[d][2 * ci[d] + up];
     const double tc = v != 0.0 ? tn + std::max(0.0, (face - pos[d]) / v) : kInf;
     if (tc < t_cell_d) t_cell_d = tc, code = 2 * d + up;
   }
 #endif
   if (nlin == 2) {
-    const int c = grid.c[2][i];
+    const int c = ci[2];
     const double lo = grid.faces[2][2 * c], hi = grid.faces[2][2 * c + 1];
     if (hi != kInf) {
       const double tau = entering_root(hi - me.z, -me.vz, 0.5 * g);
@@ -209,12 +211,12 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
   if (t_cell_d < best) best = t_cell_d, kind = EventKind::Cell, partner = code;
   double pair_t;
   std::int32_t pair_j;
-  scan_pairs(i, tn, best, pair_t, pair_j);
+  scan_pairs(i, ci, tn, best, pair_t, pair_j);
   std::uint32_t count = 0;
   if (pair_j >= 0) best = pair_t, kind = EventKind::Pair, partner = pair_j, count = s.p[pair_j].counter;
-  ev_kind[i] = kind;
-  ev_partner[i] = partner;
-  ev_count[i] = count;
+  ev[i].kind = kind;
+  ev[i].partner = partner;
+  ev[i].count = count;
   return best;
 }
 
@@ -224,8 +226,8 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
 
 double Simulation::Impl::restitution(std::int32_t i, std::int32_t j, double te, double r) const {
   // TC model: elastic when either partner collided less than t_c ago
-  if (te - s.last_collision[i] < t_c) return 1.0;
-  if (j >= 0 && te - s.last_collision[j] < t_c) return 1.0;
+  if (te - ev[i].last_collision < t_c) return 1.0;
+  if (j >= 0 && te - ev[j].last_collision < t_c) return 1.0;
   return r;
 }
 
@@ -249,7 +251,7 @@ void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
     dissipated += 0.25 * (1.0 - r * r) * vn * vn;
   }
   ++s.p[i].counter, ++s.p[j].counter;
-  s.last_collision[i] = s.last_collision[j] = te;
+  ev[i].last_collision = ev[j].last_collision = te;
   predict_local(i);
   predict_local(j);
   reschedule(i, te);
@@ -268,7 +270,7 @@ void Simulation::Impl::collide_floor(std::int32_t i, double te) {
     s.p[i].vz = vnew;
   }
   ++s.p[i].counter;
-  s.last_collision[i] = te;
+  ev[i].last_collision = te;
   predict_local(i);
   reschedule(i, te);
 }
@@ -285,17 +287,17 @@ void Simulation::Impl::collide_wall(std::int32_t i, int dim, double te) {
     v = -r * v;
   }
   ++s.p[i].counter;
-  s.last_collision[i] = te;
+  ev[i].last_collision = te;
   predict_local(i);
   reschedule(i, te);
 }
 
 void Simulation::Impl::cross_cell(std::int32_t i, double te) {
   s.advance(i, te);
-  const int code = ev_partner[i];
+  const int code = ev[i].partner;
   const int d = code >> 1;
   const bool up = code & 1;
-  int c[3] = {grid.c[0][i], grid.c[1][i], grid.c[2][i]};
+  std::array<int, 3> c = grid.coords(s.p[i].cell);
   c[d] += up ? 1 : -1;
   if (grid.periodic[d]) {
     double& pos = d == 0 ? s.p[i].x : d == 1 ? s.p[i].y : s.p[i].z;
@@ -303,17 +305,18 @@ void Simulation::Impl::cross_cell(std::int32_t i, double te) {
     if (c[d] == grid.n[d]) c[d] = 0, pos -= L;
     if (c[d] < 0) c[d] = grid.n[d] - 1, pos += L;
   }
-  grid.remove(i);
-  grid.insert(i, c[0], c[1], c[2]);
+  grid.remove(i, s.p[i].cell);
+  s.p[i].cell = grid.cell_id(c[0], c[1], c[2]);
+  grid.insert(i, s.p[i].cell);
   reschedule(i, te);
 }
 
 void Simulation::Impl::process(std::int32_t i, double te) {
-  const EventKind kind = ev_kind[i];
-  const std::int32_t partner = kind == EventKind::Pair ? ev_partner[i] : -1;
+  const EventKind kind = ev[i].kind;
+  const std::int32_t partner = kind == EventKind::Pair ? ev[i].partner : -1;
   if (kind == EventKind::Pair) {
     const std::int32_t j = partner;
-    if (s.p[j].counter != ev_count[i]) {  // the partner moved on: stale, predict again
+    if (s.p[j].counter != ev[i].count) {  // the partner moved on: stale, predict again
       ++counts.invalid;
       s.advance(i, te);
       reschedule(i, te);
@@ -561,9 +564,9 @@ void Simulation::check() const { impl_->check_all(impl_->t); }
 std::size_t Simulation::memory_bytes() const {
   const Impl& m = *impl_;
   const std::size_t n = m.s.size();
-  std::size_t b = n * (sizeof(Sphere) + sizeof(double));  // State
+  std::size_t b = n * sizeof(Sphere);  // State
   b += m.grid.memory_bytes() + m.queue.memory_bytes();
-  b += n * (sizeof(EventKind) * 2 + sizeof(std::int32_t) + sizeof(std::uint32_t) + sizeof(double));
+  b += n * sizeof(Pending);
   b += m.sx.capacity() * 6 * sizeof(double);
   return b;
 }

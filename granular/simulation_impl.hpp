@@ -1,5 +1,6 @@
 #pragma once
 // Internals of Simulation shared by its source files (not a public header).
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -35,11 +36,7 @@ struct Simulation::Impl {
   State s;
   CellGrid grid;
   EventQueue queue;
-  std::vector<EventKind> ev_kind;           // scheduled event of each sphere
-  std::vector<std::int32_t> ev_partner;     // pair: partner; cell: 2 * dim + (up ? 1 : 0)
-  std::vector<std::uint32_t> ev_count;      // pair: partner's counter when predicted
-  std::vector<double> loc_time;             // cached floor/wall/recheck event: valid until
-  std::vector<EventKind> loc_kind;          //   the sphere's trajectory changes
+  std::vector<Pending> ev;  // per sphere: scheduled and cached events, TC clock
   double t = 0;
   EventCounts counts;
   double e_initial = 0, floor_work = 0, dissipated = 0;
@@ -72,9 +69,10 @@ struct Simulation::Impl {
   void schedule_all();               // predictions for every sphere, calendar built
   // full: search the floor contact now (a recheck), not only bound it by the band entry
   void predict_local(std::int32_t i, bool full = false);
-  // earliest pair contact in the 27 cells around i before `cut` (pair_prediction.cpp)
-  void scan_pairs(std::int32_t i, double tn, double cut, double& best_t,
-                  std::int32_t& best_j) const;
+  // earliest pair contact in the 27 cells around i (in the cell with coordinates ci) before
+  // `cut` (pair_prediction.cpp)
+  void scan_pairs(std::int32_t i, const std::array<int, 3>& ci, double tn, double cut,
+                  double& best_t, std::int32_t& best_j) const;
   // earliest event of sphere i (local, cell crossing or pair), recorded in ev_*; its time
   double predict(std::int32_t i, double tn);
   void reschedule(std::int32_t i, double tn) { queue.update(i, predict(i, tn)); }

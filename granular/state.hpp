@@ -7,7 +7,7 @@
 //
 // Layout: the fields the pair search reads for every candidate (coordinates, velocity, own
 // time, collision counter) are packed into one 64-byte, cache-line-aligned record, so a
-// candidate costs one cache line, not seven.
+// candidate costs one cache line, not seven; the sphere's cell fills the last four bytes.
 #include <cstdint>
 #include <vector>
 
@@ -17,19 +17,18 @@ struct alignas(64) Sphere {
   double x, y, z, vx, vy, vz;  // at the sphere's own time t
   double t;                    // local time of the stored coordinates
   std::uint32_t counter;       // collisions so far (event invalidation)
-  std::uint32_t spare;         // padding to 64 bytes
+  std::int32_t cell;           // its cell (CellGrid::cell_id): read with the record at every
+                               // event, so it costs no cache line of its own
 };
 static_assert(sizeof(Sphere) == 64, "one cache line per sphere");
 
 struct State {
   std::vector<Sphere> p;               // hot per-sphere record
-  std::vector<double> last_collision;  // time of the last collision (TC model)
   double g = 1.0;                      // gravity, along -z
 
   std::size_t size() const { return p.size(); }
   void resize(std::size_t n) {
     p.assign(n, Sphere{0, 0, 0, 0, 0, 0, 0, 0, 0});
-    last_collision.assign(n, 0.0);
   }
 
   // One field of every sphere, in index order (checkpoints, tests): column(&Sphere::x).
