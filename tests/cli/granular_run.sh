@@ -71,6 +71,22 @@ PYEOF
 }
 compare "$W/whole/RUN.h5" "$W/part/RUN.h5" || fail "resumed run differs from the uninterrupted one"
 
+# 3b. a checkpoint whose cell coordinate lies outside the grid: exit 2, naming file and key
+mkdir -p "$W/broken" && cp "$W/part/RUN.h5" "$W/broken/RUN.h5"
+$PY - "$W/broken/RUN.h5" <<'PYEOF'
+import sys, h5py
+with h5py.File(sys.argv[1], "r+") as f:
+    c = f["checkpoint/cell_x"]
+    v = c[()]
+    v[3] = v.max() + 1000
+    c[...] = v
+PYEOF
+set +e
+"$LF" granular run --resume "$W/broken/RUN.h5" --duration 5 --quiet 2> "$W/err"; rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "cell outside the grid: exit $rc, expected 2"
+grep -q "broken/RUN.h5: /checkpoint/cell_x of sphere 3 is .*, outside \[0, " "$W/err" || fail "message: $(cat "$W/err")"
+
 # 4. SIGINT: exit 1 with a checkpoint, resume, identical to an uninterrupted run
 BIG=(--quiet --set run.checkpoint_every=5.0)  # the full narrow scene: 3000 spheres
 "$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sig" &
