@@ -144,11 +144,16 @@ Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string
   }
   m.grid.setup(n);
   const auto cx = integer("cell_x"), cy = integer("cell_y"), cz = integer("cell_z");
+  // indices into arrays must be in range (a damaged file must not crash the run)
+  auto within = [&](const char* name, std::size_t k, std::int64_t v, std::int64_t end) {
+    if (v < 0 || v >= end)
+      throw InputError(fmt::format("{}: {}/{} of sphere {} is {}, outside [0, {})",
+                                   in.path().string(), group, name, k, v, end));
+  };
   for (std::size_t k = 0; k < n; ++k) {
-    for (const auto& [c, d] : {std::pair{cx[k], 0}, {cy[k], 1}, {cz[k], 2}})
-      if (c < 0 || c >= m.grid.n[d])
-        throw InputError(fmt::format("{}: {}/cell_{} of sphere {} is {}, outside [0, {})",
-                                     in.path().string(), group, "xyz"[d], k, c, m.grid.n[d]));
+    within("cell_x", k, cx[k], m.grid.n[0]);
+    within("cell_y", k, cy[k], m.grid.n[1]);
+    within("cell_z", k, cz[k], m.grid.n[2]);
     m.s.p[k].cell = m.grid.cell_id(static_cast<int>(cx[k]), static_cast<int>(cy[k]), static_cast<int>(cz[k]));
     m.grid.insert(static_cast<std::int32_t>(k), m.s.p[k].cell);
   }
@@ -159,6 +164,11 @@ Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string
   const auto kinds = integer("event_kind"), partners = integer("event_partner"),
              counts = integer("event_count"), lkinds = integer("local_kind");
   for (std::size_t k = 0; k < n; ++k) {
+    within("event_kind", k, kinds[k], kEventKinds);
+    within("local_kind", k, lkinds[k], kEventKinds);
+    if (kinds[k] == static_cast<std::int64_t>(EventKind::Pair))
+      within("event_partner", k, partners[k], static_cast<std::int64_t>(n));
+    if (kinds[k] == static_cast<std::int64_t>(EventKind::Cell)) within("event_partner", k, partners[k], 6);
     m.ev[k].kind = static_cast<EventKind>(kinds[k]);
     m.ev[k].partner = static_cast<std::int32_t>(partners[k]);
     m.ev[k].count = static_cast<std::uint32_t>(counts[k]);

@@ -71,21 +71,29 @@ PYEOF
 }
 compare "$W/whole/RUN.h5" "$W/part/RUN.h5" || fail "resumed run differs from the uninterrupted one"
 
-# 3b. a checkpoint whose cell coordinate lies outside the grid: exit 2, naming file and key
-mkdir -p "$W/broken" && cp "$W/part/RUN.h5" "$W/broken/RUN.h5"
-$PY - "$W/broken/RUN.h5" <<'PYEOF'
+# 3b. a damaged checkpoint (an index out of range) is refused: exit 2, file and key named.
+# damaged "PYTHON EDIT OF ARRAY v IN DATASET" "EXPECTED MESSAGE (regex)" "WHAT"
+damaged() {
+  cp "$W/part/RUN.h5" "$W/broken.h5"
+  $PY - "$W/broken.h5" "$1" <<'PYEOF'
 import sys, h5py
 with h5py.File(sys.argv[1], "r+") as f:
-    c = f["checkpoint/cell_x"]
-    v = c[()]
-    v[3] = v.max() + 1000
-    c[...] = v
+    kind = f["checkpoint/event_kind"][()]
+    name, edit = sys.argv[2].split(":", 1)
+    v = f["checkpoint/" + name][()]
+    exec(edit)
+    f["checkpoint/" + name][...] = v
 PYEOF
-set +e
-"$LF" granular run --resume "$W/broken/RUN.h5" --duration 5 --quiet 2> "$W/err"; rc=$?
-set -e
-[[ $rc -eq 2 ]] || fail "cell outside the grid: exit $rc, expected 2"
-grep -q "broken/RUN.h5: /checkpoint/cell_x of sphere 3 is .*, outside \[0, " "$W/err" || fail "message: $(cat "$W/err")"
+  set +e
+  "$LF" granular run --resume "$W/broken.h5" --duration 5 --quiet 2> "$W/err"; local rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || fail "$3: exit $rc, expected 2"
+  grep -q "broken.h5: $2" "$W/err" || fail "$3: message $(cat "$W/err")"
+}
+damaged "cell_x:v[3] = v.max() + 1000" "/checkpoint/cell_x of sphere 3 is .*, outside \[0, " \
+  "cell outside the grid"
+damaged "event_partner:v[kind == 0] = len(v) + 7" \
+  "/checkpoint/event_partner of sphere .* is 307, outside \[0, 300)" "partner outside [0, N)"
 
 # 4. SIGINT: exit 1 with a checkpoint, resume, identical to an uninterrupted run
 BIG=(--quiet --set run.checkpoint_every=5.0)  # the full narrow scene: 3000 spheres
