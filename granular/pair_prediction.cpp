@@ -31,6 +31,16 @@ Stencil stencil_of(const CellGrid& grid, const std::array<int, 3>& c) {
   return {&grid.around[0][c[0]], &grid.around[1][c[1]], &grid.around[2][c[2]]};
 }
 
+// Appends the members of a cell after its first two (cells with a third are rare).
+template <class B>
+void add_rest(B& b, const std::int32_t* __restrict next, std::int32_t second, std::int32_t i) {
+  for (std::int32_t j = next[second]; j >= 0; j = next[j]) {
+    b.cand[b.nc] = j;
+    b.nc += j != i;
+    b.flush_if_full();
+  }
+}
+
 // Collects candidates and tests a batch when it is nearly full.
 struct Batch {
   Batch(const Sphere* p, const ScanFrame& frame, double cut) : P(p), f(frame), bt(cut) {}
@@ -47,20 +57,24 @@ struct Batch {
   void flush_if_full() {
     if (nc > kBatch - 8) flush();
   }
-  // the members of a cell after its first two (cells with a third are rare)
-  void add_rest(const std::int32_t* __restrict next, std::int32_t second, std::int32_t i) {
-    for (std::int32_t j = next[second]; j >= 0; j = next[j]) {
-      cand[nc] = j;
-      nc += j != i;
-      flush_if_full();
-    }
+};
+
+// Collects all candidates for a scan to come (Simulation::Impl::pregather); gives up
+// (overflow) where they would not fit, and the scan gathers them itself.
+struct Collect {
+  std::int32_t* cand;
+  int nc = 0;
+  bool overflow = false;
+  void flush_if_full() {
+    if (nc > Simulation::Impl::kPregather - 8) overflow = true, nc = 0;
   }
 };
 
 // One cell at a time: each cell's first two spheres come in one load (CellGrid::Head;
 // -1 where fewer), stored without branching (a "none" or i itself is stored but not
 // counted).
-void gather_scalar(const CellGrid& grid, const Stencil& st, std::int32_t i, Batch& b) {
+template <class B>
+void gather_scalar(const CellGrid& grid, const Stencil& st, std::int32_t i, B& b) {
   const CellGrid::Head* __restrict head = grid.head.data();
   const std::uint8_t* __restrict more = grid.more.data();
   const std::int32_t* __restrict next = grid.next();
@@ -74,7 +88,7 @@ void gather_scalar(const CellGrid& grid, const Stencil& st, std::int32_t i, Batc
         b.nc += (h.first >= 0) & (h.first != i);
         b.cand[b.nc] = h.second;
         b.nc += (h.second >= 0) & (h.second != i);
-        if (more[id]) b.add_rest(next, h.second, i);
+        if (more[id]) add_rest(b, next, h.second, i);
         b.flush_if_full();
       }
     }
@@ -86,8 +100,9 @@ void gather_scalar(const CellGrid& grid, const Stencil& st, std::int32_t i, Batc
 // masked load, the valid ones (>= 0, not i) packed to the front in a register and stored
 // whole (the buffer has room for eight). Nine rows of the stencil take nine to eighteen
 // such steps where the plain gather takes 27 cells with two tests each.
+template <class B>
 __attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
-    const CellGrid& grid, const Stencil& st, std::int32_t i, Batch& b) {
+    const CellGrid& grid, const Stencil& st, std::int32_t i, B& b) {
   const auto* __restrict head = reinterpret_cast<const std::int32_t*>(grid.head.data());
   const std::uint8_t* __restrict more = grid.more.data();
   const std::int32_t* __restrict next = grid.next();
@@ -109,7 +124,7 @@ __attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
             _mm_maskz_loadu_epi8(static_cast<__mmask16>((1u << len) - 1u), more + id);
         if (_mm_test_epi8_mask(m, m)) {
           for (int k = 0; k < len; ++k)
-            if (more[id + k]) b.add_rest(next, head[2 * (id + k) + 1], i);
+            if (more[id + k]) add_rest(b, next, head[2 * (id + k) + 1], i);
         }
         b.flush_if_full();
       }
@@ -118,10 +133,18 @@ __attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
 }
 #endif
 
+template <class B>
+void gather(const CellGrid& grid, const Stencil& st, std::int32_t i, B& b) {
+#if defined(LF_GATHER_AVX512)
+  if (scan_level() == ScanLevel::Avx512) return gather_avx512(grid, st, i, b);
+#endif
+  gather_scalar(grid, st, i, b);
+}
+
 }  // namespace
 
 void Simulation::Impl::scan_pairs(std::int32_t i, const std::array<int, 3>& ci, double tn,
-                                  double cut, double& best_t, std::int32_t& best_j) const {
+                                  double cut, double& best_t, std::int32_t& best_j) {
   ScanFrame f;
   f.me = s.p[i];
   f.tn = tn, f.g = g, f.hg = 0.5 * g;
@@ -134,17 +157,26 @@ void Simulation::Impl::scan_pairs(std::int32_t i, const std::array<int, 3>& ci, 
   f.px = wraps(0), f.py = wraps(1), f.pz = wraps(2);
   f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
   f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
-  const Stencil st = stencil_of(grid, ci);
   Batch b(s.p.data(), f, cut);
-#if defined(LF_GATHER_AVX512)
-  if (scan_level() == ScanLevel::Avx512)
-    gather_avx512(grid, st, i, b);
-  else
-#endif
-    gather_scalar(grid, st, i, b);
-  b.flush();
+  if (pre_for == i) {  // gathered already (pregather)
+    pre_for = -1;
+    test_candidates(s.p.data(), pre_cand.data(), pre_n, f, b.bt, b.bj);
+  } else {
+    gather(grid, stencil_of(grid, ci), i, b);
+    b.flush();
+  }
   best_t = b.bt;
   best_j = b.bj;
+}
+
+void Simulation::Impl::pregather(std::int32_t j) {
+  Collect c{pre_cand.data()};
+  gather(grid, stencil_of(grid, grid.coords(s.p[j].cell)), j, c);
+  if (c.overflow) return;
+
+  for (int k = 0; k < c.nc; ++k) __builtin_prefetch(&s.p[c.cand[k]]);
+  pre_for = j;
+  pre_n = c.nc;
 }
 
 }  // namespace lf::granular

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <string_view>
+
+#include <unistd.h>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -232,6 +236,7 @@ double Simulation::Impl::restitution(std::int32_t i, std::int32_t j, double te, 
 }
 
 void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
+  if (pregather_on) pregather(j);
   s.advance(i, te);
   s.advance(j, te);
   double rx = s.p[i].x - s.p[j].x, ry = s.p[i].y - s.p[j].y, rz = s.p[i].z - s.p[j].z;
@@ -438,9 +443,27 @@ void Simulation::Impl::deliver_samples() {
   refresh_next_sample();
 }
 
+namespace {
+// Gathering a pair event's second sphere early (Impl::pregather) pays where the engine's
+// data exceed a core's L2 cache: the wide bed ran 3-4% faster with it; where they fit, the
+// narrow bed ran 3% slower (bench/results/granular_engine.md). It changes nothing but speed.
+// LF_PREGATHER = "on" or "off" overrides the choice (tests/cli/granular_simd.sh).
+bool pregather_pays(std::size_t engine_bytes) {
+  const char* e = std::getenv("LF_PREGATHER");
+  const std::string_view want = e ? e : "";
+  if (want == "on") return true;
+  if (want == "off") return false;
+  const long l2 = sysconf(_SC_LEVEL2_CACHE_SIZE);
+  return engine_bytes > static_cast<std::size_t>(l2 > 0 ? l2 : 1L << 20);
+}
+}  // namespace
+
 Simulation::Stop Simulation::run_until(double t_end) {
   Impl& m = *impl_;
-  if (!m.started) m.start();
+  if (!m.started) {
+    m.start();
+    m.pregather_on = pregather_pays(memory_bytes());
+  }
   if (t_end < m.t) t_end = m.t;
   std::uint32_t polls = 0;
   while (true) {

@@ -72,7 +72,16 @@ struct Simulation::Impl {
   // earliest pair contact in the 27 cells around i (in the cell with coordinates ci) before
   // `cut` (pair_prediction.cpp)
   void scan_pairs(std::int32_t i, const std::array<int, 3>& ci, double tn, double cut,
-                  double& best_t, std::int32_t& best_j) const;
+                  double& best_t, std::int32_t& best_j);
+  // Gather sphere j's candidates now and start loading their records, for j's scan to come
+  // (a pair event scans its second sphere after the first: its records, mostly outside
+  // the cache in the wide bed, then arrive during the first scan, not after it).
+  void pregather(std::int32_t j);
+  static constexpr int kPregather = 256;   // at most so many candidates, else gathered again
+  std::vector<std::int32_t> pre_cand = std::vector<std::int32_t>(kPregather + 8);
+  std::int32_t pre_for = -1;  // the sphere whose candidates pre_cand holds, -1
+  int pre_n = 0;
+  bool pregather_on = false;  // set when a run starts (simulation.cpp: pregather_pays)
   // earliest event of sphere i (local, cell crossing or pair), recorded in ev_*; its time
   double predict(std::int32_t i, double tn);
   void reschedule(std::int32_t i, double tn) { queue.update(i, predict(i, tn)); }
