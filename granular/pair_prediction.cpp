@@ -173,7 +173,6 @@ void Simulation::Impl::pregather(std::int32_t j) {
   Collect c{pre_cand.data()};
   gather(grid, stencil_of(grid, grid.coords(s.p[j].cell)), j, c);
   if (c.overflow) return;
-
   for (int k = 0; k < c.nc; ++k) __builtin_prefetch(&s.p[c.cand[k]]);
   pre_for = j;
   pre_n = c.nc;
