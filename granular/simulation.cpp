@@ -445,8 +445,8 @@ void Simulation::Impl::deliver_samples() {
 
 namespace {
 // Gathering a pair event's second sphere early (Impl::pregather) pays where the engine's
-// data exceed a core's L2 cache: the wide bed ran 3-4% faster with it; where they fit, the
-// narrow bed ran 3% slower (bench/results/granular_engine.md). It changes nothing but speed.
+// data exceed a core's L2 cache: the wide bed ran 3-7% faster with it; where they fit, the
+// narrow bed ran 2-5% slower (bench/results/granular_engine.md). It changes nothing but speed.
 // LF_PREGATHER = "on" or "off" overrides the choice (tests/cli/granular_simd.sh).
 bool pregather_pays(std::size_t engine_bytes) {
   const char* e = std::getenv("LF_PREGATHER");

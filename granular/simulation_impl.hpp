@@ -82,7 +82,7 @@ struct Simulation::Impl {
   std::int32_t pre_for = -1;  // the sphere whose candidates pre_cand holds, -1
   int pre_n = 0;
   bool pregather_on = false;  // set when a run starts (simulation.cpp: pregather_pays)
-  // earliest event of sphere i (local, cell crossing or pair), recorded in ev_*; its time
+  // earliest event of sphere i (local, cell crossing or pair), recorded in ev[i]; its time
   double predict(std::int32_t i, double tn);
   void reschedule(std::int32_t i, double tn) { queue.update(i, predict(i, tn)); }
   void process(std::int32_t i, double te);
