@@ -66,6 +66,14 @@ class EventQueue {
   std::int32_t top() const { return heap_.top(); }
   double top_time() const { return heap_.top_time(); }
   double time(std::int32_t k) const { return nodes_[k].t; }
+  // Start loading sphere k's node for an update to come (where the calendar does not fit
+  // the cache, the update would otherwise begin by waiting for it).
+  void prefetch(std::int32_t k) const { __builtin_prefetch(&nodes_[k], 1); }
+  // Spheres whose events come soon, for prefetching: c = 0 .. kSoon - 1 gives the near
+  // heap's first row, where the next event is unless the current one schedules an earlier
+  // one (about four times in five in the beds); an index >= N where there are fewer.
+  static constexpr int kSoon = 4;
+  std::int32_t soon(int c) const { return heap_.first_row(c + 1); }
   bool empty() const { return nodes_.empty(); }
   void update(std::int32_t k, double t) {
     QueueNode& nd = nodes_[k];

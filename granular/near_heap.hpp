@@ -34,6 +34,9 @@ class NearHeap {
   bool empty() const { return n_ == 0; }
   std::int32_t top() const { return heap()[0].k; }
   double top_time() const { return heap()[0].t; }
+  // Slot c (1 to 4) of the first row: with the root, the next few entries (an index past
+  // every sphere, the sentinel's, where the heap holds fewer).
+  std::int32_t first_row(int c) const { return heap()[c].k; }
   // Sphere k (time nodes[k].t) joins.
   void insert(std::int32_t k) { up(n_++, Entry{nodes_[k].t, k}); }
   // Sphere k (in the heap) leaves.

@@ -158,9 +158,10 @@ void Simulation::Impl::scan_pairs(std::int32_t i, const std::array<int, 3>& ci, 
   f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
   f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
   Batch b(s.p.data(), f, cut);
-  if (pre_for == i) {  // gathered already (pregather)
-    pre_for = -1;
-    test_candidates(s.p.data(), pre_cand.data(), pre_n, f, b.bt, b.bj);
+  Gathered* got = pre[0].sphere == i ? &pre[0] : pre[1].sphere == i ? &pre[1] : nullptr;
+  if (got) {  // gathered already (pregather)
+    got->sphere = -1;
+    test_candidates(s.p.data(), got->cand.data(), got->n, f, b.bt, b.bj);
   } else {
     gather(grid, stencil_of(grid, ci), i, b);
     b.flush();
@@ -169,13 +170,13 @@ void Simulation::Impl::scan_pairs(std::int32_t i, const std::array<int, 3>& ci, 
   best_j = b.bj;
 }
 
-void Simulation::Impl::pregather(std::int32_t j) {
-  Collect c{pre_cand.data()};
+void Simulation::Impl::pregather(Gathered& slot, std::int32_t j) {
+  Collect c{slot.cand.data()};
   gather(grid, stencil_of(grid, grid.coords(s.p[j].cell)), j, c);
   if (c.overflow) return;
   for (int k = 0; k < c.nc; ++k) __builtin_prefetch(&s.p[c.cand[k]]);
-  pre_for = j;
-  pre_n = c.nc;
+  slot.sphere = j;
+  slot.n = c.nc;
 }
 
 }  // namespace lf::granular

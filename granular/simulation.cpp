@@ -236,7 +236,11 @@ double Simulation::Impl::restitution(std::int32_t i, std::int32_t j, double te, 
 }
 
 void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
-  if (pregather_on) pregather(j);
+  if (pregather_on) {  // the data exceed the L2 cache: request what is needed later now
+    queue.prefetch(j);
+    __builtin_prefetch(&ev[j]);  // its TC clock sets the restitution: the scans wait for it
+    pregather(pre[0], j);         // (i's candidates were gathered at the event's start)
+  }
   s.advance(i, te);
   s.advance(j, te);
   double rx = s.p[i].x - s.p[j].x, ry = s.p[i].y - s.p[j].y, rz = s.p[i].z - s.p[j].z;
@@ -316,8 +320,27 @@ void Simulation::Impl::cross_cell(std::int32_t i, double te) {
   reschedule(i, te);
 }
 
+// The calendar's next entries: their records and bookkeeping requested an event ahead.
+void Simulation::Impl::fetch_soon(std::int32_t i) {
+  queue.prefetch(i);
+  const auto n = static_cast<std::int32_t>(ev.size());
+  for (int c = 0; c < EventQueue::kSoon; ++c) {
+    const std::int32_t k = queue.soon(c);
+    if (k < n) {
+      __builtin_prefetch(&ev[k]);
+      __builtin_prefetch(&s.p[k]);
+    }
+  }
+}
+
 void Simulation::Impl::process(std::int32_t i, double te) {
+  if (pregather_on) fetch_soon(i);
   const EventKind kind = ev[i].kind;
+  if (pregather_on) {
+    pre[0].sphere = pre[1].sphere = -1;
+    // every kind but a crossing scans i in the cell it is in now (a stale pair too)
+    if (kind != EventKind::Cell && kind != EventKind::None) pregather(pre[1], i);
+  }
   const std::int32_t partner = kind == EventKind::Pair ? ev[i].partner : -1;
   if (kind == EventKind::Pair) {
     const std::int32_t j = partner;
@@ -444,9 +467,11 @@ void Simulation::Impl::deliver_samples() {
 }
 
 namespace {
-// Gathering a pair event's second sphere early (Impl::pregather) pays where the engine's
-// data exceed a core's L2 cache: the wide bed ran 3-7% faster with it; where they fit, the
-// narrow bed ran 2-5% slower (bench/results/granular_engine.md). It changes nothing but speed.
+// Starting an event's loads early (Impl::pregather, fetch_soon) pays where the engine's
+// data exceed a core's L2 cache: the wide bed ran 3-7% faster with a pair's second sphere
+// gathered early, and 7-16% faster again with the rest; where the data fit, the early
+// gather cost the narrow bed 2-5% (bench/results/granular_engine.md). It changes nothing
+// but speed.
 // LF_PREGATHER = "on" or "off" overrides the choice (tests/cli/granular_simd.sh).
 bool pregather_pays(std::size_t engine_bytes) {
   const char* e = std::getenv("LF_PREGATHER");

@@ -73,14 +73,22 @@ struct Simulation::Impl {
   // `cut` (pair_prediction.cpp)
   void scan_pairs(std::int32_t i, const std::array<int, 3>& ci, double tn, double cut,
                   double& best_t, std::int32_t& best_j);
-  // Gather sphere j's candidates now and start loading their records, for j's scan to come
-  // (a pair event scans its second sphere after the first: its records, mostly outside
-  // the cache in the wide bed, then arrive during the first scan, not after it).
-  void pregather(std::int32_t j);
-  static constexpr int kPregather = 256;   // at most so many candidates, else gathered again
-  std::vector<std::int32_t> pre_cand = std::vector<std::int32_t>(kPregather + 8);
-  std::int32_t pre_for = -1;  // the sphere whose candidates pre_cand holds, -1
-  int pre_n = 0;
+  // Where the engine's data exceed a core's L2 cache (pregather_on), an event starts at
+  // once the loads that would otherwise each wait for memory in turn: its spheres'
+  // calendar nodes and bookkeeping, the records and bookkeeping of the spheres of the next
+  // few events, and its candidates, gathered from the cells with their records requested
+  // (i's at the event's start, the partner's when it is known). The records then arrive
+  // during the collision and the other scan, not each within its own scan; the scan of a
+  // sphere gathered so takes its list from here. A list holds within one event only.
+  static constexpr int kPregather = 256;  // at most so many candidates, else gathered again
+  struct Gathered {
+    std::vector<std::int32_t> cand = std::vector<std::int32_t>(kPregather + 8);
+    std::int32_t sphere = -1;  // whose candidates cand holds, -1
+    int n = 0;
+  };
+  std::array<Gathered, 2> pre;
+  void pregather(Gathered& slot, std::int32_t j);
+  void fetch_soon(std::int32_t i);  // the calendar's next entries (simulation.cpp)
   bool pregather_on = false;  // set when a run starts (simulation.cpp: pregather_pays)
   // earliest event of sphere i (local, cell crossing or pair), recorded in ev[i]; its time
   double predict(std::int32_t i, double tn);
