@@ -320,7 +320,8 @@ void Simulation::Impl::cross_cell(std::int32_t i, double te) {
   reschedule(i, te);
 }
 
-// The calendar's next entries: their records and bookkeeping requested an event ahead.
+// Sphere i's calendar node for its update to come, and the records and bookkeeping of the
+// calendar's next entries, an event ahead.
 void Simulation::Impl::fetch_soon(std::int32_t i) {
   queue.prefetch(i);
   const auto n = static_cast<std::int32_t>(ev.size());
