@@ -4,7 +4,8 @@
 # same trajectory bit for bit: same event counts and the same final state, on the vibrated
 # bed with walls, with a periodic x boundary, and on the periodic gas (minimum image in x,
 # y, z). Skipped where the CPU has no AVX2 (then every run takes the plain loop). The same
-# for the early gather of a pair event's second sphere (LF_PREGATHER=on/off).
+# for the early loads of large data (candidates gathered at an event's start, the next
+# events' records requested ahead: LF_PREGATHER=on/off).
 # usage: bash granular_simd.sh PATH/TO/leidenfrost SOURCE_DIR
 set -euo pipefail
 LF=$1
@@ -24,7 +25,7 @@ run_pair() {  # name scene duration [--set ...]
       --out "$W/$name.$level" > /dev/null
     compare "$W/$name.simd/RUN.h5" "$W/$name.$level/RUN.h5" "$name (default vs $level)"
   done
-  # a pair event's second sphere gathered early (chosen by the data's size) or not
+  # an event's candidates gathered and loads started early (chosen by the data's size) or not
   for pg in on off; do
     LF_PREGATHER=$pg "$LF" granular run "$scene" "$@" --duration "$dur" --quiet \
       --out "$W/$name.pg$pg" > /dev/null
