@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "common/error.hpp"
 #include "common/h5.hpp"
+#include "common/histogram.hpp"
 #include "common/interrupt.hpp"
 #include "common/progress.hpp"
 #include "common/provenance.hpp"
@@ -68,8 +69,9 @@ void write_output(const std::string& path, const Scene& sc, const langevin::Ense
   w.scale("r", centre, "1", "bin centre of the amplitude |a|");
   w.dimension("r_edge", e.size());
   w.dataset("hist_edges", e, {"r_edge"}, "1", "bin edges of the |a| histogram");
-  w.dataset("hist_density", langevin::histogram_density(r.counts, e), {"r"}, "1",
-            "sampled density of |a| after burn-in (integrates to 1 over the edges; survivors only)");
+  w.dataset("hist_density", lf::histogram_density(r.counts, e, r.below, r.above), {"r"}, "1",
+            "sampled density of |a| after burn-in, survivors only (common/histogram.hpp: integrates to "
+            "the fraction of samples inside the edges, as exact_density does)");
   w.dataset("hist_counts", std::vector<std::int64_t>(r.counts.begin(), r.counts.end()), {"r"}, "1",
             "samples per bin");
   w.dataset("exact_density", exact, {"r"}, "1", "exact P_s averaged over each bin");
@@ -78,7 +80,7 @@ void write_output(const std::string& path, const Scene& sc, const langevin::Ense
   for (int i = 0; i <= np; ++i) pe[i] = -M_PI + 2 * M_PI * i / np;
   for (int i = 0; i < np; ++i) pc[i] = 0.5 * (pe[i] + pe[i + 1]);
   w.scale("phase", pc, "rad", "bin centre of arg(a)");
-  w.dataset("phase_density", langevin::histogram_density(r.phase_counts, pe), {"phase"}, "1/rad",
+  w.dataset("phase_density", lf::histogram_density(r.phase_counts, pe), {"phase"}, "1/rad",
             "sampled density of arg(a) (uniform for the exact process)");
   w.scale("t", r.trace_t, "1", "time");
   w.dataset("mean_abs_t", r.trace_mean_abs, {"t"}, "1", "ensemble mean of |a| vs time (survivors)");

@@ -2,6 +2,7 @@
 // from one run file (granular/analysis/run_analysis.hpp); writes RUN.analysis.h5 beside it.
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -19,6 +20,7 @@ struct AnalyzeOptions {
   std::string run_file;
   std::string out;
   granular::analysis::AnalysisOptions a;
+  std::string velocity_field = "column_mean";
 };
 
 std::string num(const nlohmann::json& j, const char* k) {
@@ -34,8 +36,14 @@ void analyze(const AnalyzeOptions& o) {
   if (!(o.a.noise_sigmas >= 0 && o.a.noise_sigmas <= 100)) throw InputError("--fit-noise-sigmas must be in [0, 100]");
   if (o.a.blocks < 1 || o.a.blocks > 1000) throw InputError("--blocks must be in [1, 1000]");
   if (o.a.hist_bins < 1 || o.a.hist_bins > 100000) throw InputError("--hist-bins must be in [1, 100000]");
+  auto a = o.a;
+  try {
+    a.velocity_field = granular::analysis::velocity_field_from_name(o.velocity_field);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--velocity-field: {}", e.what()));
+  }
   const std::filesystem::path in(o.run_file);
-  const auto r = granular::analysis::analyze_run(in, o.a);
+  const auto r = granular::analysis::analyze_run(in, a);
   const std::filesystem::path out = o.out.empty() ? granular::analysis::analysis_path_for(in) : std::filesystem::path(o.out);
   granular::analysis::write_analysis(r, out);
   nlohmann::json j = r.summary;
@@ -44,14 +52,21 @@ void analyze(const AnalyzeOptions& o) {
   if (o.common.json) {
     emit_json(j);
   } else {
-    fmt::print("C = {} +- {}   C* = {} +- {}\n", num(j, "C"), num(j, "C_err"), num(j, "C_star"), num(j, "C_star_err"));
+    fmt::print("C (time-averaged field) = {} +- {}   C* = {} +- {}\n", num(j, "C_mean"), num(j, "C_err"),
+               num(j, "C_star"), num(j, "C_star_err"));
+    fmt::print("<C(t)>_t (short-time fields) = {} +- {}   C_t* = {} +- {}\n", num(j, "C_t_mean"), num(j, "C_t_err"),
+               num(j, "C_t_star"), num(j, "C_t_star_err"));
     fmt::print("tau_v = {} +- {} (fit window {} .. {}, floor {})\n", num(j, "tau_v"), num(j, "tau_v_err"),
                j["tau_v_fit_window"][0].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][0].get<double>()),
                j["tau_v_fit_window"][1].is_null() ? "n/a" : fmt::format("{:.4g}", j["tau_v_fit_window"][1].get<double>()),
                num(j, "tau_v_floor"));
     fmt::print("k_c = {} +- {}   lambda_c = {}   S_m = {} +- {}\n", num(j, "k_c"), num(j, "k_c_err"),
                num(j, "lambda_c"), num(j, "S_m"), num(j, "S_m_err"));
-    fmt::print("<A_c> = {} +- {}   std A_c = {}\n", num(j, "A_c_mean"), num(j, "A_c_err"), num(j, "A_c_std"));
+    fmt::print("<A_c> = {} +- {}   std A_c = {}   (v_z reading: {})\n", num(j, "A_c_mean"), num(j, "A_c_err"),
+               num(j, "A_c_std"), j.value("velocity_field", std::string("?")));
+    fmt::print("<A_c> by reading: column mean {}, flux {}, height {};  mode 1/l_x {};  <A_w> {}\n",
+               num(j, "A_col_mean"), num(j, "A_flux_mean"), num(j, "A_height_mean"), num(j, "A_lx_mean"),
+               num(j, "A_w_mean"));
     fmt::print("LFO frequency = {} (omega_LFO = {})\n", num(j, "lfo_frequency"), num(j, "lfo_omega"));
   }
 }
@@ -75,6 +90,8 @@ void register_granular_analyze(CLI::App& granular) {
   cmd->add_option("--blocks", o->a.blocks, "blocks for the errors of C, tau_v, k_c, S_m (5)");
   cmd->add_option("--k-max", o->a.k_max, "k_c is searched in 0 < k <= k_max (0.1; 0: every mode)");
   cmd->add_option("--hist-bins", o->a.hist_bins, "bins of the A_c histogram (40)");
+  cmd->add_option("--velocity-field", o->velocity_field,
+                  "which v_z(x, t) A_c reads: column_mean (default), flux or height (docs/observables.md)");
   add_common_options(cmd, o->common, false);
   cmd->callback([o] { analyze(*o); });
 }

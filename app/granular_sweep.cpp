@@ -79,11 +79,14 @@ void sweep(const SweepCliOptions& o) {
   if (o.common.json) {
     emit_json(j);
   } else {
-    for (const auto& [b, t] : j["transitions"].items())
-      fmt::print("{}: omega_c = {} (<C> = A omega), two-line omega_1 = {}, omega_2 = {}, delta_omega = {}; "
-                 "eps from {} omega_c = {}\n",
-                 b, t["omega_c"].dump(), t["omega_1"].dump(), t["omega_2"].dump(), t["delta_omega"].dump(),
-                 t["eps_from"].get<std::string>(), t["omega_c_eps"].dump());
+    for (const auto& [b, t] : j["transitions"].items()) {
+      for (const char* reading : {"field", "time"})
+        fmt::print("{} <C>_t read as {}: two-line omega_c = {} (omega_1 = {}, omega_2 = {}, delta_omega = {}); "
+                   "<C>_t = A omega at {}\n",
+                   b, reading, t[reading]["omega_c_lines"].dump(), t[reading]["omega_1"].dump(),
+                   t[reading]["omega_2"].dump(), t[reading]["delta_omega"].dump(), t[reading]["omega_cross"].dump());
+      fmt::print("{}: eps from the {} omega_c = {}\n", b, t["eps_from"].get<std::string>(), t["omega_c_eps"].dump());
+    }
   }
 }
 

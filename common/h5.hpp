@@ -41,6 +41,9 @@ class H5Writer {
                const std::string& description);
   void string_dataset(const std::string& name, const std::string& text,
                       const std::string& description);
+  // A 1-D column of text (variable-length UTF-8 strings) over dimension `dim` (h5_text.cpp).
+  void text_dataset(const std::string& name, const std::vector<std::string>& values, const std::string& dim,
+                    const std::string& description);
   // The path of a dataset of at least kShareMin doubles that dataset() wrote earlier in
   // this file with exactly these values (read back and compared), or "" if none. Run files
   // use it for their checkpoint, whose observer series are the output series: the
@@ -82,6 +85,9 @@ class H5Reader {
   std::vector<std::int64_t> integer(const std::string& dataset) const;
   std::vector<std::size_t> shape(const std::string& dataset) const;
   std::string string(const std::string& dataset) const;
+  // A 1-D text column, variable- or fixed-length strings (h5_text.cpp); throws InputError
+  // when the dataset is not one.
+  std::vector<std::string> text(const std::string& dataset) const;
   std::string attr_string(const std::string& object, const std::string& name) const;
   double attr_real(const std::string& object, const std::string& name) const;
   bool has_attr(const std::string& object, const std::string& name) const;

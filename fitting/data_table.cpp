@@ -11,6 +11,7 @@
 
 #include "common/error.hpp"
 #include "common/h5.hpp"
+#include "common/summary_columns.hpp"
 
 #include <hdf5.h>
 
@@ -54,62 +55,28 @@ bool parse_number(const std::string& s, double& v) {
   return end == s.c_str() + s.size();
 }
 
-// A 1-D string dataset (fixed or variable length) as text; nullopt if `name` is not one.
-// H5Reader reads single strings only, so the sweep summary's `boundary` column is read here.
-std::optional<std::vector<std::string>> read_string_column(const std::filesystem::path& path,
-                                                           const std::string& name) {
-  std::optional<std::vector<std::string>> out;
+// The names of the root group's datasets, in creation (else name) order.
+std::vector<std::string> root_datasets(const std::filesystem::path& path) {
+  std::vector<std::string> names;
   H5E_auto2_t old_func = nullptr;
   void* old_data = nullptr;
   H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f >= 0) {
-    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-    if (d >= 0) {
-      const hid_t t = H5Dget_type(d);
-      const hid_t sp = H5Dget_space(d);
-      hsize_t n = 0;
-      if (H5Tget_class(t) == H5T_STRING && H5Sget_simple_extent_ndims(sp) == 1) {
-        H5Sget_simple_extent_dims(sp, &n, nullptr);
-        std::vector<std::string> v(n);
-        if (H5Tis_variable_str(t) > 0) {
-          std::vector<char*> buf(n, nullptr);
-          const hid_t mt = H5Tcopy(H5T_C_S1);
-          H5Tset_size(mt, H5T_VARIABLE);
-          H5Tset_cset(mt, H5Tget_cset(t));  // h5py writes UTF-8: no ASCII<->UTF-8 conversion
-          if (n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0) {
-            for (hsize_t i = 0; i < n; ++i) v[i] = buf[i] ? buf[i] : "";
-            if (n) H5Dvlen_reclaim(mt, sp, H5P_DEFAULT, buf.data());
-            out = std::move(v);
-          }
-          H5Tclose(mt);
-        } else {
-          const std::size_t w = H5Tget_size(t);
-          std::vector<char> buf(n * w + 1, '\0');
-          const hid_t mt = H5Tcopy(H5T_C_S1);
-          H5Tset_size(mt, w);
-          H5Tset_cset(mt, H5Tget_cset(t));
-          H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop a full-width last char
-          if (n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0) {
-            for (hsize_t i = 0; i < n; ++i) {
-              std::string e(buf.data() + i * w, w);
-              v[i] = e.substr(0, e.find('\0'));
-              while (!v[i].empty() && v[i].back() == ' ') v[i].pop_back();
-            }
-            out = std::move(v);
-          }
-          H5Tclose(mt);
-        }
+    H5G_info_t info;
+    if (H5Gget_info(f, &info) >= 0)
+      for (hsize_t i = 0; i < info.nlinks; ++i) {
+        char buf[512];
+        if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT) < 0) continue;
+        H5O_info_t oi;
+        if (H5Oget_info_by_name2(f, buf, &oi, H5O_INFO_BASIC, H5P_DEFAULT) >= 0 && oi.type == H5O_TYPE_DATASET)
+          names.emplace_back(buf);
       }
-      H5Sclose(sp);
-      H5Tclose(t);
-      H5Dclose(d);
-    }
     H5Fclose(f);
   }
   H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
-  return out;
+  return names;
 }
 
 bool is_hdf5(const std::filesystem::path& p) {
@@ -120,14 +87,6 @@ bool is_hdf5(const std::filesystem::path& p) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& sweep_summary_columns() {
-  static const std::vector<std::string> cols = {
-      "omega", "eps",   "seed",       "C_mean", "C_err",  "C_star",       "C_star_err",
-      "tau_v", "tau_v_err", "k_c",    "k_c_err", "S_m",   "S_m_err",      "A_c_mean",
-      "A_c_err", "wall_seconds", "events", "A", "A_err"};
-  return cols;
-}
 
 DataTable DataTable::load(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path))
@@ -193,46 +152,61 @@ DataTable DataTable::from_csv_text(const std::string& text, const std::string& o
   return t;
 }
 
-DataTable DataTable::from_hdf5(const std::filesystem::path& path,
-                               const std::vector<std::string>& extra) {
+DataTable DataTable::from_hdf5(const std::filesystem::path& path) {
   H5Reader h(path);
   DataTable t;
   t.origin_ = path.string();
-  std::vector<std::string> want = sweep_summary_columns();
-  want.insert(want.end(), extra.begin(), extra.end());
-  bool first = true;
-  for (const auto& name : want) {
-    if (t.num_.count(name) || !h.exists(name)) continue;
+  // The rows: the "point" dimension of a sweep summary, else the first 1-D dataset's length.
+  const auto names = root_datasets(path);
+  bool sized = false;
+  if (h.exists("point") && h.shape("point").size() == 1) {
+    t.rows_ = h.shape("point")[0];
+    sized = true;
+  }
+  // Registry columns first, in the registry's order, then every other 1-D dataset of that length.
+  std::vector<std::string> order;
+  for (const auto& c : sweep_summary_columns())
+    if (std::find(names.begin(), names.end(), c.name) != names.end()) order.push_back(c.name);
+  for (const auto& n : names)
+    if (n != "point" && std::find(order.begin(), order.end(), n) == order.end()) order.push_back(n);
+  for (const auto& name : order) {
     const auto shape = h.shape(name);
     if (shape.size() != 1) continue;  // a scalar or a matrix is not a column
-    std::vector<double> v;
+    if (!sized) {
+      t.rows_ = shape[0];
+      sized = true;
+    }
+    if (shape[0] != t.rows_) {
+      if (find_summary_column(name))
+        throw InputError(path.string() + ": dataset '" + name + "' has " + std::to_string(shape[0]) +
+                         " rows, the others " + std::to_string(t.rows_));
+      continue;  // a coordinate of another axis
+    }
+    const SummaryColumn* c = find_summary_column(name);
     try {
-      v = h.real(name);
+      if (c && c->type == SummaryColumn::Type::Text && h.has_attr(name, "codes")) {
+        // summaries written before the boundary was text: integer codes, "0:pbc 1:ebc 2:dbc"
+        std::map<std::int64_t, std::string> code;
+        std::istringstream in(h.attr_string(name, "codes"));
+        for (std::string kv; in >> kv;)
+          if (const auto colon = kv.find(':'); colon != std::string::npos)
+            code[std::stoll(kv.substr(0, colon))] = kv.substr(colon + 1);
+        auto& out = t.txt_[name];
+        for (auto v : h.integer(name)) out.push_back(code.count(v) ? code[v] : std::to_string(v));
+      } else if (c && c->type == SummaryColumn::Type::Text) {
+        t.txt_[name] = h.text(name);
+      } else {
+        auto v = h.real(name);
+        t.num_[name] = std::move(v);
+      }
     } catch (const InputError&) {
-      continue;  // not numeric (e.g. a string dataset)
-    }
-    if (first) {
-      t.rows_ = v.size();
-      first = false;
-    } else if (v.size() != t.rows_) {
-      throw InputError(path.string() + ": dataset '" + name + "' has " +
-                       std::to_string(v.size()) + " rows, the others " +
-                       std::to_string(t.rows_));
+      try {
+        t.txt_[name] = h.text(name);  // a text column the registry does not know
+      } catch (const InputError&) {
+        continue;
+      }
     }
     t.order_.push_back(name);
-    t.num_[name] = std::move(v);
-  }
-  // Text columns (the boundary condition of each sweep point).
-  for (const std::string name : {"boundary"}) {
-    if (t.num_.count(name) || !h.exists(name)) continue;
-    auto v = read_string_column(path, name);
-    if (!v) continue;
-    if (!first && v->size() != t.rows_)
-      throw InputError(path.string() + ": dataset '" + name + "' has " + std::to_string(v->size()) +
-                       " rows, the others " + std::to_string(t.rows_));
-    if (first) t.rows_ = v->size(), first = false;
-    t.order_.push_back(name);
-    t.txt_[name] = std::move(*v);
   }
   return t;
 }

@@ -16,9 +16,9 @@ class DataTable {
   // CSV or HDF5 by content (HDF5 signature), whatever the extension. Throws InputError.
   static DataTable load(const std::filesystem::path& path);
   static DataTable from_csv_text(const std::string& text, const std::string& origin);
-  // For HDF5, the known summary column names (and any in `extra`) are read where present.
-  static DataTable from_hdf5(const std::filesystem::path& path,
-                             const std::vector<std::string>& extra = {});
+  // For HDF5, every 1-D dataset of the root group on the summary's "point" axis: the
+  // registry's columns (common/summary_columns.hpp) with their types, text ones as text.
+  static DataTable from_hdf5(const std::filesystem::path& path);
 
   std::size_t rows() const { return rows_; }
   const std::string& origin() const { return origin_; }
@@ -44,8 +44,5 @@ class DataTable {
   std::map<std::string, std::vector<double>> num_;
   std::map<std::string, std::vector<std::string>> txt_;
 };
-
-// The sweep summary columns the granular sweep writes (CSV and HDF5, one row per point).
-const std::vector<std::string>& sweep_summary_columns();
 
 }  // namespace lf::fitting

@@ -202,9 +202,10 @@ void run_group(const S& sch, const Plan& p, std::uint64_t i0, Worker& w, Block& 
       blk.sum_abs += r;
       blk.sum_abs2 += r2;
       const double f = (r - p.lo) * p.inv_w_fine;
+      // common/histogram.hpp's rule: bins [e_i, e_i+1), the top bin closed
       if (f < 0) ++w.below;
-      else if (f >= p.n_fine) ++w.above;
-      else ++w.fine[static_cast<std::size_t>(f)];
+      else if (f > p.n_fine) ++w.above;
+      else ++w.fine[std::min(static_cast<std::size_t>(f), static_cast<std::size_t>(p.n_fine) - 1)];
       const int pb = static_cast<int>((std::atan2(sy, sx) + M_PI) * phase_scale);
       w.phase[std::clamp(pb, 0, c.phase_bins - 1)]++;
       if (ser && ser->size() < c.acf_max_samples) ser->push_back(r);

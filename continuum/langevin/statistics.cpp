@@ -7,15 +7,6 @@
 
 namespace lf::langevin {
 
-std::vector<double> histogram_density(const std::vector<std::int64_t>& counts,
-                                      const std::vector<double>& edges) {
-  const double n = static_cast<double>(std::accumulate(counts.begin(), counts.end(), std::int64_t{0}));
-  std::vector<double> d(counts.size(), 0.0);
-  if (n <= 0) return d;
-  for (std::size_t i = 0; i < counts.size(); ++i) d[i] = counts[i] / (n * (edges[i + 1] - edges[i]));
-  return d;
-}
-
 namespace {
 std::vector<double> bin_probabilities(const std::vector<double>& edges, const RadialReference& ref) {
   std::vector<double> F(edges.size());

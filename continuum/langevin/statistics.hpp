@@ -5,14 +5,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/histogram.hpp"
 #include "continuum/langevin/ensemble.hpp"
 #include "continuum/langevin/reference.hpp"
 
 namespace lf::langevin {
 
-// Density on the bins (integrates to 1 over [edges.front(), edges.back()]).
-std::vector<double> histogram_density(const std::vector<std::int64_t>& counts,
-                                      const std::vector<double>& edges);
+// Densities on the bins: common/histogram.hpp (lf::histogram_density).
 
 // L1 distance between the sampled and the exact distribution of |a| on the histogram's
 // partition: sum over bins |n_i/N - P_i| plus the same for the mass below and above the

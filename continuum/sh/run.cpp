@@ -12,34 +12,12 @@
 #include "common/h5.hpp"
 #include "common/interrupt.hpp"
 #include "common/progress.hpp"
+#include "common/histogram.hpp"
 #include "common/provenance.hpp"
 #include "continuum/sh/solver.hpp"
 #include "continuum/stationary/stationary.hpp"
 
 namespace lf::sh {
-
-namespace {
-
-struct Histogram {
-  std::vector<double> centre, density;
-  std::vector<std::int64_t> counts;
-  double width = 0;
-};
-
-Histogram histogram(const std::vector<double>& r, std::size_t bins) {
-  Histogram h;
-  const double hi = r.empty() ? 1.0 : 1.05 * *std::max_element(r.begin(), r.end());
-  h.width = (hi > 0 ? hi : 1.0) / bins;
-  h.counts.assign(bins, 0);
-  for (double v : r) ++h.counts[std::min(bins - 1, static_cast<std::size_t>(v / h.width))];
-  for (std::size_t b = 0; b < bins; ++b) {
-    h.centre.push_back((b + 0.5) * h.width);
-    h.density.push_back(r.empty() ? 0.0 : h.counts[b] / (r.size() * h.width));
-  }
-  return h;
-}
-
-}  // namespace
 
 RunSummary run_scene(const lf::Scene& sc, const std::filesystem::path& out, std::uint64_t seed,
                      bool quiet) {
@@ -153,9 +131,10 @@ RunSummary run_scene(const lf::Scene& sc, const std::filesystem::path& out, std:
     s.a_abs_mean = m;
     s.a_abs_std = rabs.size() > 1 ? std::sqrt(v / (rabs.size() - 1)) : 0.0;
   }
-  const Histogram hist = histogram(rabs, static_cast<std::size_t>(sc.integer("output.hist_bins")));
+  const Histogram hist = histogram_from_zero(rabs, static_cast<std::size_t>(sc.integer("output.hist_bins")));
+  const std::vector<double> centres = hist.centres(), density = hist.density();
   if (!rabs.empty())
-    s.a_abs_mode = hist.centre[std::max_element(hist.counts.begin(), hist.counts.end()) - hist.counts.begin()];
+    s.a_abs_mode = centres[std::max_element(hist.counts.begin(), hist.counts.end()) - hist.counts.begin()];
 
   // ---- HDF5: dimension scales x, t, t_a, r; data attached to them ----
   std::vector<double> x(o.grid.N);
@@ -168,14 +147,16 @@ RunSummary run_scene(const lf::Scene& sc, const std::filesystem::path& out, std:
   h5.scale("t_a", ta, "time", "times of the a(t) samples");
   h5.dataset("a_re", are, {"t_a"}, "1", "Re a(t), a = sqrt(3) w^(k_c, t) (eq. solution)");
   h5.dataset("a_im", aim, {"t_a"}, "1", "Im a(t), a = sqrt(3) w^(k_c, t) (eq. solution)");
-  h5.scale("r", hist.centre, "1", "bin centres of the |a| histogram (after run.burn_in)");
+  h5.scale("r", centres, "1", "bin centres of the |a| histogram (after run.burn_in)");
+  h5.dimension("r_edge", hist.edges.size());
+  h5.dataset("hist_edges", hist.edges, {"r_edge"}, "1", "bin edges of the |a| histogram (common/histogram.hpp)");
   h5.dataset("a_abs_counts", hist.counts, {"r"}, "1", "histogram of |a|: counts per bin");
-  h5.dataset("a_abs_pdf", hist.density, {"r"}, "1", "histogram of |a| normalised to a density");
+  h5.dataset("a_abs_pdf", density, {"r"}, "1", "histogram of |a| normalised to a density");
   if (s.eta > 0 && s.eta <= 1.0 && std::abs(model.eps()) <= 1.0) {
     // The amplitude equation's prediction (docs/swift-hohenberg.md): cubic P_s, eta = 3 eta'/(2L).
     const stationary::Distribution d(stationary::Model::Cubic, model.eps(), s.eta);
     std::vector<double> p;
-    for (double r : hist.centre) p.push_back(d.pdf(r));
+    for (double r : centres) p.push_back(d.pdf(r));
     h5.dataset("ps_cubic", p, {"r"}, "1",
                "cubic P_s(|a|; eps, eta = 3 eta'/(2L)) of the single-mode amplitude equation");
   }

@@ -13,6 +13,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "continuum/stationary/stationary.hpp"
+#include "common/summary_columns.hpp"
 #include "fitting/data_table.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/power_law.hpp"
@@ -127,7 +128,7 @@ void gather_sweeps(const Scene& sc, json& out) {
       s["file"] = file;
       json cols;
       for (const auto& c : sweep_summary_columns())
-        if (g.table.has(c)) cols[c] = g.table.col(c);
+        if (g.table.has(c.name)) cols[c.name] = g.table.col(c.name);
       // C* = <C>/(A omega) when the file has C_mean and omega but no C_star.
       if (!g.table.has("C_star") && g.table.has("C_mean") && g.table.has("omega") && A > 0) {
         std::vector<double> cs, cse;
@@ -193,16 +194,25 @@ void gather_sweeps(const Scene& sc, json& out) {
         const auto terr = g.table.col_or_nan("tau_v_err");
         const bool has_w = g.table.has("omega");
         const auto w = g.table.col_or_nan("omega");
+        // an unresolved tau_v (the tail falls by less than 1/e across the fit window) is an
+        // extrapolation, not a measurement: it stays out of the xi fit
+        const auto resolved = g.table.col_or_nan("tau_v_resolved");
         std::vector<double> ex, y, ye;
         bool errs = g.table.has("tau_v_err");
+        std::size_t unresolved = 0;
         for (std::size_t i = 0; i < e.size(); ++i) {
           if (!(e[i] < sc.real("fit.tau_eps_max"))) continue;
+          if (resolved[i] == 0.0) {
+            ++unresolved;
+            continue;
+          }
           const double s = has_w ? w[i] : 1.0;
           ex.push_back(e[i]);
           y.push_back(s * tau[i]);
           ye.push_back(s * terr[i]);
         }
         p["y_name"] = has_w ? "omega tau_v" : "tau_v";
+        p["unresolved_left_out"] = unresolved;
         p["eps"] = ex;
         p["y"] = y;
         p["y_err"] = ye;

@@ -35,4 +35,18 @@ ConvectionIntensity convection_intensity(std::span<const double> vz, std::span<c
   return r;
 }
 
+std::vector<double> convection_series(std::span<const double> vz, std::span<const double> count,
+                                      std::span<const double> samples, std::size_t nz, std::size_t nx,
+                                      double min_occupancy) {
+  const std::size_t per = nz * nx, nw = samples.size();
+  if (vz.size() != nw * per || count.size() != nw * per)
+    throw std::invalid_argument("convection_series: window field sizes do not match the grid");
+  std::vector<double> C(nw);
+  for (std::size_t w = 0; w < nw; ++w)
+    C[w] = convection_intensity(vz.subspan(w * per, per), count.subspan(w * per, per), nz, nx, samples[w],
+                                min_occupancy)
+               .C;
+  return C;
+}
+
 }  // namespace lf::granular::analysis

@@ -1,6 +1,5 @@
 #include "granular/analysis/critical_amplitude.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -8,46 +7,54 @@
 
 namespace lf::granular::analysis {
 
-std::vector<double> critical_amplitude(std::span<const double> vz, std::size_t nx, double dx, std::size_t t0,
-                                       std::size_t t1, double k_c, double omega) {
-  if (t1 * nx > vz.size() || t0 >= t1 || !(omega > 0))
-    throw std::invalid_argument("critical_amplitude: bad range or omega");
+std::vector<double> mode_amplitude(std::span<const double> field, std::size_t nx, double dx, std::size_t t0,
+                                   std::size_t t1, double k, double omega, TimeMean time_mean) {
+  if (t1 * nx > field.size() || t0 >= t1 || nx == 0 || !(omega > 0) || !std::isfinite(k))
+    throw std::invalid_argument("mode_amplitude: bad range, k or omega");
   std::vector<double> mean(nx, 0.0);
-  for (std::size_t t = t0; t < t1; ++t)
-    for (std::size_t j = 0; j < nx; ++j) mean[j] += vz[t * nx + j];
-  for (double& m : mean) m /= static_cast<double>(t1 - t0);
-  // the mode's phase factors, once
-  std::vector<std::complex<double>> e(nx);
-  for (std::size_t j = 0; j < nx; ++j) {
-    const double x = (static_cast<double>(j) + 0.5) * dx;
-    e[j] = std::polar(1.0, -2.0 * std::numbers::pi * k_c * x);
+  if (time_mean == TimeMean::Subtract) {
+    for (std::size_t t = t0; t < t1; ++t)
+      for (std::size_t j = 0; j < nx; ++j) mean[j] += field[t * nx + j];
+    for (double& m : mean) m /= static_cast<double>(t1 - t0);
   }
+  std::vector<std::complex<double>> e(nx);  // the mode's phase factors, once
+  for (std::size_t j = 0; j < nx; ++j)
+    e[j] = std::polar(1.0, -2.0 * std::numbers::pi * k * (static_cast<double>(j) + 0.5) * dx);
   std::vector<double> A;
   A.reserve(t1 - t0);
+  const double scale = std::sqrt(3.0) / (static_cast<double>(nx) * omega);
   for (std::size_t t = t0; t < t1; ++t) {
-    std::complex<double> w(0.0, 0.0);
-    for (std::size_t j = 0; j < nx; ++j) w += (vz[t * nx + j] - mean[j]) * e[j];
-    w /= static_cast<double>(nx);
-    A.push_back(std::sqrt(3.0) * std::abs(w) / omega);
+    std::complex<double> s(0.0, 0.0);
+    for (std::size_t j = 0; j < nx; ++j) s += (field[t * nx + j] - mean[j]) * e[j];
+    A.push_back(scale * std::abs(s));
   }
   return A;
 }
 
-Histogram histogram(std::span<const double> x, std::size_t n_bins) {
-  Histogram h;
-  if (x.empty() || n_bins == 0) return h;
-  const double top = *std::max_element(x.begin(), x.end()) * (1.0 + 1e-9) + 1e-300;
-  const double w = top / static_cast<double>(n_bins);
-  h.edges.resize(n_bins + 1);
-  for (std::size_t i = 0; i <= n_bins; ++i) h.edges[i] = w * static_cast<double>(i);
-  h.density.assign(n_bins, 0.0);
-  for (double v : x) {
-    auto i = static_cast<std::size_t>(std::max(0.0, v) / w);
-    if (i >= n_bins) i = n_bins - 1;
-    h.density[i] += 1.0;
+VelocityField velocity_field_from_name(const std::string& name) {
+  if (name == "column_mean") return VelocityField::ColumnMean;
+  if (name == "flux") return VelocityField::Flux;
+  if (name == "height") return VelocityField::Height;
+  throw std::invalid_argument("'" + name + "' is not a v_z(x, t) reading (allowed: column_mean, flux, height)");
+}
+
+std::string name_of(VelocityField f) {
+  switch (f) {
+    case VelocityField::ColumnMean: return "column_mean";
+    case VelocityField::Flux: return "flux";
+    case VelocityField::Height: return "height";
   }
-  for (double& d : h.density) d /= static_cast<double>(x.size()) * w;
-  return h;
+  return "?";
+}
+
+std::vector<double> column_flux(std::span<const double> n, std::span<const double> vz, std::size_t nx,
+                                double n_particles) {
+  if (n.size() != vz.size() || nx == 0 || !(n_particles > 0))
+    throw std::invalid_argument("column_flux: sizes or particle number");
+  std::vector<double> f(n.size());
+  const double per_column = n_particles / static_cast<double>(nx);
+  for (std::size_t i = 0; i < n.size(); ++i) f[i] = n[i] * vz[i] / per_column;
+  return f;
 }
 
 }  // namespace lf::granular::analysis

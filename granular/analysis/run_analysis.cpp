@@ -26,6 +26,15 @@ double attr_or(const H5Reader& in, const std::string& obj, const std::string& na
   }
 }
 
+// Time average of a series with its blocking error, NaN entries left out.
+MeanError finite_mean(const std::vector<double>& x) {
+  std::vector<double> f;
+  for (double v : x)
+    if (std::isfinite(v)) f.push_back(v);
+  if (f.empty()) return {kNaN, kNaN, 0};
+  return block_mean(f);
+}
+
 void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r,
                 double A_omega) {
   const auto shape = in.shape("/fields/vz");
@@ -53,12 +62,22 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
     r.C_blocks.push_back(convection_intensity(vz, cnt, nz, nx, s, opt.min_occupancy).C);
   }
   const auto e = over_blocks(r.C_blocks);
-  j["C"] = ci.C;
+  j["C_mean"] = ci.C;
   j["C_err"] = e.error;
   j["C_z"] = ci.row >= 0 ? in.real("/fields/z").at(static_cast<std::size_t>(ci.row)) : kNaN;
   j["C_star"] = ci.C / A_omega;
   j["C_star_err"] = e.error / A_omega;
   j["field_samples"] = samples;
+  // the second reading: C(t) of every short-time field, then its time average
+  const auto ws = in.shape("/fields/window_vz");
+  r.t_windows = in.real("/fields/window_t");
+  r.C_t = convection_series(in.real("/fields/window_vz"), in.real("/fields/window_count"),
+                            in.real("/fields/window_samples"), ws.at(1), ws.at(2), opt.min_occupancy);
+  const auto ct = finite_mean(r.C_t);
+  j["C_t_mean"] = ct.mean;
+  j["C_t_err"] = ct.error;
+  j["C_t_star"] = ct.mean / A_omega;
+  j["C_t_star_err"] = ct.error / A_omega;
 }
 
 void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r) {
@@ -112,6 +131,72 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
   j["F_v_bins"] = r.fv.bins_used;
 }
 
+// The mode k of the short-time v_z at the window-grid row nearest height z, as [window][x]
+// (the "height" reading of v_z(x, t)); empty when the run has fewer than two windows.
+std::vector<double> window_row(const H5Reader& in, double z, std::size_t& nwx, double& wdx) {
+  const auto ws = in.shape("/fields/window_vz");
+  const std::size_t nw = ws.at(0), nwz = ws.at(1);
+  nwx = ws.at(2);
+  const auto wz = in.real("/fields/wz"), wx = in.real("/fields/wx");
+  wdx = nwx > 1 ? wx[1] - wx[0] : 1.0;
+  if (nw < 2 || !std::isfinite(z) || nwz == 0) return {};
+  std::size_t row = 0;
+  for (std::size_t i = 1; i < nwz; ++i)
+    if (std::abs(wz[i] - z) < std::abs(wz[row] - z)) row = i;
+  const auto v = in.real("/fields/window_vz");
+  std::vector<double> out(nw * nwx);
+  for (std::size_t w = 0; w < nw; ++w)
+    for (std::size_t x = 0; x < nwx; ++x) out[w * nwx + x] = v[(w * nwz + row) * nwx + x];
+  return out;
+}
+
+void amplitudes(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r,
+                const std::vector<double>& n, const std::vector<double>& vz, std::size_t nt, std::size_t nx,
+                double dx, double N, double omega) {
+  const double k_c = r.sk.k_c, lx = static_cast<double>(nx) * dx;
+  // the readings of v_z(x, t), each at k_c with its time mean kept (the paper's A_c)
+  const auto col = mode_amplitude(vz, nx, dx, 0, nt, k_c, omega, TimeMean::Keep);
+  const auto flux = mode_amplitude(column_flux(n, vz, nx, N), nx, dx, 0, nt, k_c, omega, TimeMean::Keep);
+  std::size_t nwx = 0;
+  double wdx = 1;
+  const auto row = window_row(in, j.value("C_z", kNaN), nwx, wdx);
+  const auto height = row.empty() ? std::vector<double>{}
+                                   : mode_amplitude(row, nwx, wdx, 0, row.size() / nwx, k_c, omega, TimeMean::Keep);
+  j["A_col_mean"] = finite_mean(col).mean;
+  j["A_flux_mean"] = finite_mean(flux).mean;
+  j["A_height_mean"] = height.empty() ? kNaN : finite_mean(height).mean;
+  switch (opt.velocity_field) {
+    case VelocityField::ColumnMean: r.A_c = col; break;
+    case VelocityField::Flux: r.A_c = flux; break;
+    case VelocityField::Height:
+      if (height.empty())
+        throw InputError(fmt::format("'{}': the height reading of A_c needs at least two short-time windows",
+                                     in.path().string()));
+      r.A_c = height;
+      r.t_A = in.real("/fields/window_t");
+      break;
+  }
+  j["velocity_field"] = name_of(opt.velocity_field);
+  const auto ea = finite_mean(r.A_c);
+  double s2 = 0;
+  for (double a : r.A_c) s2 += (a - ea.mean) * (a - ea.mean);
+  const double var = s2 / static_cast<double>(r.A_c.size());
+  j["A_c_mean"] = ea.mean;
+  j["A_c_err"] = ea.error;
+  j["A_c_std"] = std::sqrt(var);
+  // integrated autocorrelation time from the blocking error: err^2 = 2 tau var / (n dt)
+  const double dtA = r.t_A.size() > 1 ? r.t_A[1] - r.t_A[0] : kNaN;
+  j["A_c_tau"] = var > 0 ? 0.5 * ea.error * ea.error * static_cast<double>(r.A_c.size()) * dtA / var : kNaN;
+  j["A_c_samples"] = r.A_c.size();
+  // the wall-compatible mode and the fluctuation amplitude (column-mean reading)
+  j["A_lx_mean"] = finite_mean(mode_amplitude(vz, nx, dx, 0, nt, 1.0 / lx, omega, TimeMean::Keep)).mean;
+  r.A_w = mode_amplitude(vz, nx, dx, 0, nt, k_c, omega, TimeMean::Subtract);
+  const auto ew = finite_mean(r.A_w);
+  j["A_w_mean"] = ew.mean;
+  j["A_w_err"] = ew.error;
+  r.A_hist = histogram_from_zero(r.A_c, static_cast<std::size_t>(opt.hist_bins));
+}
+
 void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r, double omega) {
   const auto shape = in.shape("/columns/n");
   const std::size_t nt = shape.at(0), nx = shape.at(1);
@@ -122,6 +207,7 @@ void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, 
   const auto n = in.real("/columns/n");
   const auto vz = in.real("/columns/vz");
   r.t_columns = in.real("/columns/t");
+  r.t_A = r.t_columns;
   double N = 0;
   for (std::size_t x = 0; x < nx; ++x) N += n[x];
   StructureFactor sf(nx, dx);
@@ -141,15 +227,7 @@ void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, 
   j["S_m"] = r.sk.S_m;
   j["S_m_err"] = es.error;
   j["n_particles"] = N;
-  // critical amplitude at k_c
-  r.A_c = critical_amplitude(vz, nx, dx, 0, nt, r.sk.k_c, omega);
-  const auto ea = block_mean(r.A_c);
-  double s2 = 0;
-  for (double a : r.A_c) s2 += (a - ea.mean) * (a - ea.mean);
-  j["A_c_mean"] = ea.mean;
-  j["A_c_err"] = ea.error;
-  j["A_c_std"] = std::sqrt(s2 / static_cast<double>(r.A_c.size()));
-  r.A_hist = histogram(r.A_c, static_cast<std::size_t>(opt.hist_bins));
+  amplitudes(in, opt, j, r, n, vz, nt, nx, dx, N, omega);
 }
 
 void lfo(const H5Reader& in, nlohmann::json& j, AnalysisResult& r, double omega, double transient) {
@@ -227,14 +305,21 @@ void write_analysis(const AnalysisResult& r, const std::filesystem::path& out) {
   w.attr("/F_v", "tau_v", r.fv.fit.tau_v);
   w.attr("/F_v", "fit_floor", r.fv.fit.floor);
   w.scale("t", r.t_columns, "sqrt(d/g)", "column sample time");
-  w.dataset("A_c", r.A_c, {"t"}, "1", "critical amplitude A_c(t) = sqrt3 |w^(k_c, t)| / omega");
-  w.scale("hist_edges", r.A_hist.edges, "1", "edges of the A_c histogram bins");
-  std::vector<double> centres;
-  for (std::size_t i = 0; i + 1 < r.A_hist.edges.size(); ++i)
-    centres.push_back(0.5 * (r.A_hist.edges[i] + r.A_hist.edges[i + 1]));
-  w.scale("hist_centres", centres, "1", "centres of the A_c histogram bins");
-  w.dataset("hist_density", r.A_hist.density, {"hist_centres"}, "1",
-            "histogram of A_c(t), normalised to integrate to 1 (the particles' P_s)");
+  w.dataset("A_w", r.A_w, {"t"}, "1",
+            "fluctuation amplitude A_w(t) = sqrt3 |w^(k_c, t)| / omega, w = v_z - <v_z>_t (column means)");
+  w.scale("t_A", r.t_A, "sqrt(d/g)", "sample times of A_c(t)");
+  w.dataset("A_c", r.A_c, {"t_A"}, "1",
+            "critical amplitude A_c(t) = sqrt3 |v_z^(k_c, t)| / omega, time mean kept (reading: attribute "
+            "velocity_field)");
+  w.attr("/A_c", "velocity_field", r.summary.value("velocity_field", std::string("column_mean")));
+  w.dimension("hist_edge", r.A_hist.edges.size());
+  w.dataset("hist_edges", r.A_hist.edges, {"hist_edge"}, "1", "edges of the A_c histogram bins");
+  w.scale("hist_centres", r.A_hist.centres(), "1", "centres of the A_c histogram bins");
+  w.dataset("hist_density", r.A_hist.density(), {"hist_centres"}, "1",
+            "histogram of A_c(t) (common/histogram.hpp; integrates to 1): the particles' P_s");
+  w.dataset("hist_counts", r.A_hist.counts, {"hist_centres"}, "1", "samples of A_c(t) per bin");
+  w.scale("window_t", r.t_windows, "sqrt(d/g)", "centre time of the short-time window");
+  w.dataset("C_t", r.C_t, {"window_t"}, "sqrt(g d)", "C(t) of each short-time field (eq. convection_intensity)");
   w.scale("f", r.lfo.f, "sqrt(g/d)/(2 pi)", "frequency (cycles per time unit)");
   w.dataset("z_cm_power", r.lfo.power, {"f"}, "d^2 sqrt(d/g)", "power spectrum of z_cm(t) (Hann window)");
   std::vector<double> bi(r.C_blocks.size());

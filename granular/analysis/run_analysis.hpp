@@ -1,16 +1,21 @@
 #pragma once
 // The paper's observables from one run file (what `leidenfrost granular analyze RUN.h5`
-// prints, and what a sweep puts in its summary): C and C* (eq. eq:convection_intensity),
-// F_v(tau) and tau_v, S(k), k_c and S_m, A_c(t) with its mean and histogram, and the
-// dominant frequency of z_cm(t). Errors by blocks: the run is cut into `blocks` equal
-// parts, each statistic is computed per part, error = s_B / sqrt(B); the error of
-// <A_c> comes from Flyvbjerg-Petersen blocking of A_c(t) (block_average.hpp).
+// prints, and what a sweep puts in its summary): <C>_t in both readings and C*
+// (eq. eq:convection_intensity, convection_intensity.hpp), F_v(tau) and tau_v, S(k), k_c and
+// S_m, A_c(t) (critical_amplitude.hpp: the paper's, time mean kept, in each reading of
+// v_z(x, t); the wall mode 1/l_x; the fluctuation amplitude A_w) with its mean and
+// histogram, and the dominant frequency of z_cm(t). Every scalar is named as in the sweep
+// summary's registry (common/summary_columns.hpp). Errors by blocks: the run is cut into
+// `blocks` equal parts, each statistic is computed per part, error = s_B / sqrt(B); the
+// error of a time average of a series comes from Flyvbjerg-Petersen blocking
+// (block_average.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "common/histogram.hpp"
 #include "granular/analysis/critical_amplitude.hpp"
 #include "granular/analysis/low_frequency_oscillation.hpp"
 #include "granular/analysis/structure_factor.hpp"
@@ -25,6 +30,7 @@ struct AnalysisOptions {
   int blocks = 5;              // blocks for the errors of C, tau_v, k_c, S_m
   int hist_bins = 40;          // histogram of A_c(t)
   double k_max = 0.1;          // k_c searched in 0 < k <= k_max (0: all modes)
+  VelocityField velocity_field = VelocityField::ColumnMean;  // which v_z(x, t) A_c reads
 };
 
 struct AnalysisResult {
@@ -32,10 +38,12 @@ struct AnalysisResult {
   // arrays for RUN.analysis.h5
   StructureFactorResult sk;
   VelocityCorrelationResult fv;
-  std::vector<double> t_columns, A_c;
+  std::vector<double> t_columns, A_w;  // A_w(t) at the column sample times
+  std::vector<double> t_A, A_c;        // A_c(t) at its reading's times (columns, or windows)
   Histogram A_hist;
   Spectrum lfo;
   std::vector<double> C_blocks;
+  std::vector<double> t_windows, C_t;  // C(t) of the short-time fields
   std::string scene_text;
   std::uint64_t seed = 0;
 };

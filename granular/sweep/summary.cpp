@@ -11,26 +11,38 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/provenance.hpp"
+#include "common/summary_columns.hpp"
 
 namespace lf::granular::sweep {
 
-const std::vector<std::string> kSummaryColumns{
-    "omega", "eps",  "boundary", "seed",     "C_mean",   "C_err",   "C_star",       "C_star_err", "tau_v",
-    "tau_v_err", "k_c", "k_c_err", "S_m", "S_m_err", "A_c_mean", "A_c_err", "wall_seconds", "events"};
-
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Col = SummaryColumn;
+
 double num(const nlohmann::json& r, const std::string& k) {
-  if (!r.contains(k) || !r[k].is_number()) return kNaN;
-  return r[k].get<double>();
+  if (!r.contains(k)) return kNaN;
+  if (r[k].is_boolean()) return r[k].get<bool>() ? 1.0 : 0.0;
+  return r[k].is_number() ? r[k].get<double>() : kNaN;
 }
-std::string cell(const nlohmann::json& r, const std::string& k) {
-  if (k == "boundary") return r.value("boundary", "");
-  if (k == "seed" || k == "events") return r.contains(k) && r[k].is_number() ? fmt::format("{}", r[k].get<std::uint64_t>()) : "";
-  const double v = num(r, k);
+std::int64_t integer(const nlohmann::json& r, const std::string& k) {
+  if (!r.contains(k)) return -1;
+  if (r[k].is_boolean()) return r[k].get<bool>() ? 1 : 0;
+  if (r[k].is_number_unsigned()) return static_cast<std::int64_t>(r[k].get<std::uint64_t>());
+  return r[k].is_number() ? r[k].get<std::int64_t>() : -1;
+}
+std::string cell(const nlohmann::json& r, const Col& c) {
+  switch (c.type) {
+    case Col::Type::Text: return r.contains(c.name) && r[c.name].is_string() ? r[c.name].get<std::string>() : "";
+    case Col::Type::Integer: {
+      if (!r.contains(c.name)) return "";
+      if (r[c.name].is_number_unsigned()) return fmt::format("{}", r[c.name].get<std::uint64_t>());
+      return fmt::format("{}", integer(r, c.name));
+    }
+    case Col::Type::Real: break;
+  }
+  const double v = num(r, c.name);
   return std::isfinite(v) ? fmt::format("{:.10g}", v) : "nan";
 }
-std::int64_t code(const std::string& b) { return b == "pbc" ? 0 : b == "ebc" ? 1 : b == "dbc" ? 2 : -1; }
 void write_file(const std::filesystem::path& p, const std::string& text) {
   const auto partial = p.string() + ".partial";
   {
@@ -40,6 +52,14 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   }
   std::filesystem::rename(partial, p);
 }
+
+// The two readings of <C>_t, each through both criteria.
+constexpr std::pair<const char*, const char*> kReadings[] = {{"field", "C_mean"}, {"time", "C_t_mean"}};
+
+nlohmann::json transition_json(const Transition& t) {
+  return {{"omega_c_lines", t.omega_c_lines}, {"omega_1", t.omega_1}, {"omega_2", t.omega_2},
+          {"delta_omega", t.delta_omega},     {"omega_cross", t.omega_c}};
+}
 }  // namespace
 
 nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const std::filesystem::path& out) {
@@ -47,50 +67,69 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     return std::tuple(a.value("boundary", ""), num(a, "omega"), a.value("seed_index", 0)) <
            std::tuple(b.value("boundary", ""), num(b, "omega"), b.value("seed_index", 0));
   });
-  // <C>(omega) per boundary, averaged over seeds
-  std::map<std::string, std::map<double, std::pair<double, int>>> curve;
-  for (const auto& r : rows) {
-    const double c = num(r, "C_mean");
-    if (!std::isfinite(c)) continue;
-    auto& e = curve[r.value("boundary", "")][num(r, "omega")];
-    e.first += c;
-    e.second += 1;
-  }
-  nlohmann::json tr = nlohmann::json::object();
-  std::string comments, tcsv = "boundary,A,omega_c,omega_1,omega_2,delta_omega,omega_c_lines,omega_c_eps,eps_from\n";
-  for (const auto& [b, pts] : curve) {
-    std::vector<double> w, c;
-    for (const auto& [om, sc] : pts) {
-      w.push_back(om);
-      c.push_back(sc.first / sc.second);
+  // <C>(omega) per boundary and reading, averaged over seeds
+  std::map<std::string, std::map<std::string, std::map<double, std::pair<double, int>>>> curve;
+  for (const auto& r : rows)
+    for (const auto& [reading, col] : kReadings) {
+      const double c = num(r, col);
+      if (!std::isfinite(c)) continue;
+      auto& e = curve[r.value("boundary", "")][reading][num(r, "omega")];
+      e.first += c;
+      e.second += 1;
     }
-    const Transition t = estimate_transition(w, c, A);
-    // eps refers to the crossing <C> = A omega where there is one, else to the two-line
-    // omega_c (the paper's definition, which it finds to coincide with the crossing)
-    const bool crossing = std::isfinite(t.omega_c);
-    const double wc_eps = crossing ? t.omega_c : t.omega_c_lines;
-    const std::string from = crossing ? "crossing" : std::isfinite(wc_eps) ? "two-line" : "none";
-    tr[b] = {{"omega_c", t.omega_c},     {"omega_1", t.omega_1},
-             {"omega_2", t.omega_2},     {"delta_omega", t.delta_omega},
-             {"omega_c_lines", t.omega_c_lines}, {"A", A},
-             {"omega_c_eps", wc_eps},    {"eps_from", from}};
-    comments += fmt::format("# {}: omega_c = {:.6g} (<C> = A omega, interpolated); two-line omega_1 = {:.6g}, "
-                            "omega_2 = {:.6g}, delta_omega = {:.6g}; A = {}; eps from {} omega_c = {:.6g}\n",
-                            b, t.omega_c, t.omega_1, t.omega_2, t.delta_omega, A, from, wc_eps);
-    tcsv += fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", b, A, t.omega_c, t.omega_1,
-                        t.omega_2, t.delta_omega, t.omega_c_lines, wc_eps, from);
+  nlohmann::json tr = nlohmann::json::object();
+  std::string comments,
+      tcsv = "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from\n";
+  for (const auto& [b, readings] : curve) {
+    nlohmann::json tb = {{"A", A}};
+    for (const auto& [reading, col] : kReadings) {
+      std::vector<double> w, c;
+      if (readings.count(reading))
+        for (const auto& [om, sc] : readings.at(reading)) {
+          w.push_back(om);
+          c.push_back(sc.first / sc.second);
+        }
+      tb[reading] = transition_json(estimate_transition(w, c, A));
+    }
+    // eps: the paper's two-line omega_c (field reading, then the time reading), the crossing last
+    double wc = kNaN;
+    std::string from = "none";
+    for (const auto& [src, key] : {std::pair{"field", "omega_c_lines"}, {"time", "omega_c_lines"},
+                                   {"field", "omega_cross"}, {"time", "omega_cross"}}) {
+      const double v = num(tb[src], key);
+      if (std::isfinite(v)) {
+        wc = v;
+        from = fmt::format("{} {}", src, std::string(key) == "omega_c_lines" ? "two-line" : "crossing");
+        break;
+      }
+    }
+    tb["omega_c_eps"] = wc;
+    tb["eps_from"] = from;
+    tr[b] = tb;
+    for (const auto& [reading, col] : kReadings) {
+      const auto& t = tb[reading];
+      comments += fmt::format("# {} {} ({}): two-line omega_c = {:.6g} (omega_1 = {:.6g}, omega_2 = {:.6g}, "
+                              "delta_omega = {:.6g}); <C>_t = A omega at {:.6g}; A = {}\n",
+                              b, reading, col, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
+                              num(t, "delta_omega"), num(t, "omega_cross"), A);
+      tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", b, reading, A,
+                          num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"), num(t, "delta_omega"),
+                          num(t, "omega_cross"), from.rfind(reading, 0) == 0 ? from : "");
+    }
+    comments += fmt::format("# {}: eps from the {} omega_c = {:.6g}\n", b, from, wc);
   }
   for (auto& r : rows) {
     const std::string b = r.value("boundary", "");
-    const double wc = tr.contains(b) && tr[b]["omega_c_eps"].is_number() ? tr[b]["omega_c_eps"].get<double>() : kNaN;
+    const double wc = tr.contains(b) ? num(tr[b], "omega_c_eps") : kNaN;
     r["eps"] = std::isfinite(wc) ? (num(r, "omega") - wc) / wc : kNaN;
   }
+  const auto& cols = sweep_summary_columns();
   // CSV
   std::string csv = comments;
-  for (std::size_t i = 0; i < kSummaryColumns.size(); ++i) csv += (i ? "," : "") + kSummaryColumns[i];
+  for (std::size_t i = 0; i < cols.size(); ++i) csv += (i ? "," : "") + cols[i].name;
   csv += "\n";
   for (const auto& r : rows) {
-    for (std::size_t i = 0; i < kSummaryColumns.size(); ++i) csv += (i ? "," : "") + cell(r, kSummaryColumns[i]);
+    for (std::size_t i = 0; i < cols.size(); ++i) csv += (i ? "," : "") + cell(r, cols[i]);
     csv += "\n";
   }
   std::filesystem::create_directories(out);
@@ -100,31 +139,29 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
   H5Writer h(out / "summary.h5");
   write_provenance(h, Provenance::now(0), nullptr);
   h.dimension("point", rows.size());
-  for (const auto& col : kSummaryColumns) {
-    if (col == "boundary") {
+  for (const auto& c : cols) {
+    if (c.type == Col::Type::Text) {
+      std::vector<std::string> v;
+      for (const auto& r : rows) v.push_back(cell(r, c));
+      h.text_dataset(c.name, v, "point", c.description);
+    } else if (c.type == Col::Type::Integer) {
       std::vector<std::int64_t> v;
-      for (const auto& r : rows) v.push_back(code(r.value("boundary", "")));
-      h.dataset("boundary", v, {"point"}, "1", "x boundary of the point: 0 pbc, 1 ebc, 2 dbc");
-      h.attr("/boundary", "codes", std::string("0:pbc 1:ebc 2:dbc"));
-    } else if (col == "seed" || col == "events") {
-      std::vector<std::int64_t> v;
-      for (const auto& r : rows)
-        v.push_back(r.contains(col) && r[col].is_number() ? static_cast<std::int64_t>(r[col].get<std::uint64_t>()) : -1);
-      h.dataset(col, v, {"point"}, "1", col == "seed" ? "run.seed of the point" : "events processed (total)");
+      for (const auto& r : rows) v.push_back(integer(r, c.name));
+      h.dataset(c.name, v, {"point"}, c.units, c.description + " (-1: not recorded)");
     } else {
       std::vector<double> v;
-      for (const auto& r : rows) v.push_back(num(r, col));
-      h.dataset(col, v, {"point"}, "", col);
+      for (const auto& r : rows) v.push_back(num(r, c.name));
+      h.dataset(c.name, v, {"point"}, c.units, c.description);
     }
   }
   for (const auto& [b, t] : tr.items()) {
     h.group("/transition/" + b);
-    for (const auto& [k, v] : t.items()) {
-      if (v.is_string())
-        h.attr("/transition/" + b, k, v.get<std::string>());
-      else
-        h.attr("/transition/" + b, k, v.is_number() ? v.get<double>() : kNaN);
-    }
+    h.attr("/transition/" + b, "A", A);
+    h.attr("/transition/" + b, "omega_c_eps", num(t, "omega_c_eps"));
+    h.attr("/transition/" + b, "eps_from", t["eps_from"].get<std::string>());
+    for (const auto& [reading, col] : kReadings)
+      for (const auto& [k, v] : t[reading].items())
+        h.attr("/transition/" + b, std::string(reading) + "_" + k, v.is_number() ? v.get<double>() : kNaN);
   }
   h.commit();
   return {{"transitions", tr}, {"rows", rows}, {"summary_csv", (out / "summary.csv").string()},

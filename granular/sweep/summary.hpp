@@ -1,16 +1,19 @@
 #pragma once
-// The sweep summary table, one row per point, columns (exactly, in this order):
-//   omega, eps, boundary, seed, C_mean, C_err, C_star, C_star_err, tau_v, tau_v_err,
-//   k_c, k_c_err, S_m, S_m_err, A_c_mean, A_c_err, wall_seconds, events
-// eps = (omega - omega_c) / omega_c with omega_c of the point's boundary: the interpolated
-// crossing of <C>(omega) = A omega (<C> averaged over seeds; transition.hpp), or, where
-// <C> never crosses A omega, the two-line omega_c (omega_1 + omega_2) / 2; which one is
-// recorded as eps_from ("crossing", "two-line" or "none").
+// The sweep summary: one row per point, the columns of common/summary_columns.hpp (the one
+// registry the fit and the report read through too).
+//
+// eps = (omega - omega_c) / omega_c with the paper's omega_c: "we define the limits of the
+// transition region by looking at the intersection of the initial and final linear
+// behaviors with the increasing transient behaviour, the two points defining the width of
+// the transition, delta omega, and their average the critical frequency omega_c, which
+// coincides within measurement error with the condition <C>_t = A omega"
+// (Sec. sec:ConvectionIntensity). Both readings of <C>_t are put through both criteria
+// (transition.hpp): C_mean (C of the time-averaged field) and C_t_mean (the time average
+// of C(t)). eps takes the two-line omega_c of C_mean, or of C_t_mean where C_mean gives
+// none, or the crossing <C>_t = A omega as the last resort; which is recorded as eps_from.
 // Files: summary.csv (header line; '#' comment lines give omega_c per boundary),
-// summary.h5 (one dataset per column over the dimension "point"; "boundary" as integer
-// codes 0 pbc, 1 ebc, 2 dbc with the attribute "codes"; /transition/<boundary> attributes),
-// transition.csv (boundary, A, omega_c, omega_1, omega_2, delta_omega, omega_c_lines,
-// omega_c_eps, eps_from).
+// summary.h5 (one dataset per column over the dimension "point"; /transition/<boundary>
+// attributes), transition.csv (one line per boundary and reading).
 #include <filesystem>
 #include <vector>
 
@@ -20,10 +23,8 @@
 
 namespace lf::granular::sweep {
 
-// rows: result.json objects of run_point (omega, boundary, seed, C_mean, ...).
-// Fills "eps" in each row and returns {"transitions": {...}, "rows": [...]}.
+// rows: result.json objects of run_point (the analysis's scalars plus omega, boundary,
+// seed, ...). Fills "eps" in each row and returns {"transitions": {...}, "rows": [...]}.
 nlohmann::json write_summary(std::vector<nlohmann::json> rows, double amplitude, const std::filesystem::path& out_dir);
-
-extern const std::vector<std::string> kSummaryColumns;
 
 }  // namespace lf::granular::sweep

@@ -110,30 +110,17 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
   }
   const auto a = analysis::analyze_run(run, plan.analysis);
   analysis::write_analysis(a, analysis::analysis_path_for(run));
-  const auto& s = a.summary;
-  nlohmann::json row = {{"omega", pt.omega},
-                        {"boundary", pt.boundary},
-                        {"seed", pt.seed},
-                        {"seed_index", pt.seed_index},
-                        {"name", pt.name},
-                        {"C_mean", s["C"]},
-                        {"C_err", s["C_err"]},
-                        {"C_star", s["C_star"]},
-                        {"C_star_err", s["C_star_err"]},
-                        {"tau_v", s["tau_v"]},
-                        {"tau_v_err", s["tau_v_err"]},
-                        {"k_c", s["k_c"]},
-                        {"k_c_err", s["k_c_err"]},
-                        {"S_m", s["S_m"]},
-                        {"S_m_err", s["S_m_err"]},
-                        {"A_c_mean", s["A_c_mean"]},
-                        {"A_c_err", s["A_c_err"]},
-                        {"A_c_std", s["A_c_std"]},
-                        {"lambda_c", s["lambda_c"]},
-                        {"lfo_frequency", s["lfo_frequency"]},
-                        {"t_end", s["t"]},
-                        {"wall_seconds", wall},
-                        {"events", total_events(run)}};
+  // the row: every scalar of the analysis (named as in common/summary_columns.hpp), then
+  // the sweep's own bookkeeping
+  nlohmann::json row = a.summary;
+  row.update({{"omega", pt.omega},
+              {"boundary", pt.boundary},
+              {"seed", pt.seed},
+              {"seed_index", pt.seed_index},
+              {"name", pt.name},
+              {"t_end", a.summary["t"]},
+              {"wall_seconds", wall},
+              {"events", total_events(run)}});
   write_json_atomic(result, row);
   return row;
 }

@@ -16,7 +16,7 @@ import json, sys, math
 import numpy as np, h5py, xarray as xr
 d = sys.argv[1]
 j = json.load(open(f"{d}/a.json"))
-for k in ["C", "C_star", "tau_v", "k_c", "lambda_c", "S_m", "A_c_mean", "A_c_std", "lfo_frequency"]:
+for k in ["C_mean", "C_t_mean", "A_w_mean", "A_lx_mean", "A_flux_mean", "C_star", "tau_v", "k_c", "lambda_c", "S_m", "A_c_mean", "A_c_std", "lfo_frequency"]:
     assert k in j, k
 # tau_v counts as resolved only when the fit window spans at least tau_v
 lo, hi = j["tau_v_fit_window"]
@@ -33,7 +33,7 @@ for row_v, row_c in zip(vz, cnt):
     ok = row_c >= max(0.1 * samples, 1)
     if ok.sum() >= 2:
         C = max(C, 0.5 * (row_v[ok].max() - row_v[ok].min()))
-assert abs(j["C"] - C) < 1e-12 * max(C, 1), (j["C"], C)
+assert abs(j["C_mean"] - C) < 1e-12 * max(C, 1), (j["C_mean"], C)
 assert abs(j["C_star"] - C / (0.1 * omega)) < 1e-12, j["C_star"]
 # S(k): direct sum over x_j = (j + 1/2) dx for the modes k = m / l_x <= 0.1
 N = n[0].sum()
@@ -52,8 +52,37 @@ assert ds["S"].dims == ("k",) and ds["hist_density"].dims == ("hist_centres",), 
 assert ds["F_v"].dims == ("tau",) and abs(float(ds["F_v"][0]) - 1) < 1e-12
 e = ds["hist_edges"].values; p = ds["hist_density"].values
 assert abs((p * np.diff(e)).sum() - 1) < 1e-9
-print("granular analyze: C", C, "S_m", best[0], "k_c", best[1])
+# <C(t)>_t: the same rule on every short-time window, then the mean over windows
+with h5py.File(f"{d}/r/RUN.h5", "r") as f:
+    wv, wc, ws = f["fields/window_vz"][...], f["fields/window_count"][...], f["fields/window_samples"][...]
+    cvz = f["columns/vz"][...]
+Ct = []
+for v, c, s_ in zip(wv, wc, ws):
+    best_c = None
+    for row_v, row_c in zip(v, c):
+        ok = row_c >= max(0.1 * s_, 1)
+        if ok.sum() >= 2:
+            cc = 0.5 * (row_v[ok].max() - row_v[ok].min())
+            best_c = cc if best_c is None else max(best_c, cc)
+    if best_c is not None: Ct.append(best_c)
+assert abs(j["C_t_mean"] - np.mean(Ct)) < 1e-9 * np.mean(Ct), (j["C_t_mean"], np.mean(Ct))
+# A_c: the mode k_c of v_z(x, t)/omega with the time mean kept, sqrt3 |mean_j v e^-2pi i k x| / omega
+kc = j["k_c"]
+Ac = np.sqrt(3) * np.abs((cvz * np.exp(-2j * np.pi * kc * x)).mean(axis=1)) / omega
+Aw = np.sqrt(3) * np.abs(((cvz - cvz.mean(axis=0)) * np.exp(-2j * np.pi * kc * x)).mean(axis=1)) / omega
+assert np.allclose(ds["A_c"].values, Ac, rtol=1e-9, atol=1e-15)
+assert abs(j["A_c_mean"] - Ac.mean()) < 1e-9 * Ac.mean() and abs(j["A_w_mean"] - Aw.mean()) < 1e-9 * Aw.mean()
+assert ds["A_c"].attrs["velocity_field"] == "column_mean"
+print("granular analyze: C", C, "<C(t)>", np.mean(Ct), "S_m", best[0], "k_c", best[1], "<A_c>", Ac.mean())
 PY
+# the flux reading is selectable and named; an unknown reading is refused with exit 2
+"$bin" granular analyze "$d/r/RUN.h5" --json --velocity-field flux --out "$d/flux.h5" >"$d/f.json"
+/usr/bin/python3 -c "import json,sys; j=json.load(open('$d/f.json')); assert j['velocity_field']=='flux' and j['A_c_mean']==j['A_flux_mean'], j"
+set +e
+"$bin" granular analyze "$d/r/RUN.h5" --velocity-field surface >/dev/null 2>"$d/err"
+rc=$?
+set -e
+[ $rc -eq 2 ] && grep -q "column_mean, flux, height" "$d/err" || { echo "FAIL: a bad --velocity-field should exit 2 naming the readings (rc $rc)"; cat "$d/err"; exit 1; }
 set +e
 "$bin" granular analyze "$d/none.h5" --json >/dev/null 2>&1
 rc=$?

@@ -16,7 +16,10 @@ trap 'rm -rf "$d"' EXIT
 /usr/bin/python3 - "$d" <<'PY'
 import json, sys, csv
 d = sys.argv[1]
-cols = "omega,eps,boundary,seed,C_mean,C_err,C_star,C_star_err,tau_v,tau_v_err,k_c,k_c_err,S_m,S_m_err,A_c_mean,A_c_err,wall_seconds,events".split(",")
+# the registry's columns (common/summary_columns.cpp), the paper's quantities among them
+cols = ("omega,eps,boundary,seed,seed_index,amplitude,C_mean,C_err,C_star,C_star_err,C_t_mean,C_t_err,C_t_star,"
+        "C_t_star_err,tau_v,tau_v_err,tau_v_resolved,k_c,k_c_err,S_m,S_m_err,A_c_mean,A_c_err,A_c_std,A_c_tau,"
+        "A_col_mean,A_flux_mean,A_height_mean,A_lx_mean,A_w_mean,A_w_err,lfo_frequency,t,wall_seconds,events").split(",")
 lines = [l for l in open(f"{d}/full/summary.csv") if not l.startswith("#")]
 rows = list(csv.DictReader(lines))
 assert list(rows[0].keys()) == cols, list(rows[0].keys())
@@ -37,6 +40,12 @@ import h5py
 with h5py.File(f"{d}/full/summary.h5", "r") as f:
     for k in cols: assert k in f, k
     assert list(f["omega"][...]) == [30.0, 40.0]
+    # boundary is text in .h5 as in CSV, and every column carries its units
+    assert [b.decode() if isinstance(b, bytes) else b for b in f["boundary"][...]] == ["ebc", "ebc"], f["boundary"][...]
+    assert all(f[k].attrs.get("description") for k in cols)
+    assert [int(v) for v in f["tau_v_resolved"][...]] == [int(r["tau_v_resolved"]) for r in rows]
+    for k in ("A_c_mean", "C_t_mean"):
+        assert all(abs(float(r[k]) - v) <= 1e-9 * abs(v) for r, v in zip(rows, f[k][...])), k
 print("granular sweep: 2 points, skip and extend-from-checkpoint reproduce the summary")
 PY
 exit 0

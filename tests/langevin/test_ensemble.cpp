@@ -148,7 +148,7 @@ TEST(Statistics, L1OfExactBinProbabilitiesIsZero) {
   for (int i = 0; i < 20; ++i) counts.push_back(std::llround(N * (ref.cdf(edges[i + 1]) - ref.cdf(edges[i]))));
   const auto above = std::llround(N * (1 - ref.cdf(0.5)));
   EXPECT_LT(l1_to_exact(counts, 0, above, edges, ref), 1e-9);
-  const auto d = histogram_density(counts, edges);
+  const auto d = lf::histogram_density(counts, edges);
   double integral = 0;
   for (int i = 0; i < 20; ++i) integral += d[i] * (edges[i + 1] - edges[i]);
   EXPECT_NEAR(integral, 1.0, 1e-12);

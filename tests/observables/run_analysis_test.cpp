@@ -1,7 +1,9 @@
 // analyze_run on a run file the test builds from synthetic samples (observers fed by hand,
 // written as the runner writes them): a two-roll velocity field v_z = U cos(2 pi x / 50)
-// whose amplitude is modulated in time, with a density wave at the same k, gives back
-// C = U (within the bin discretisation), k_c = 1/50, and <A_c> of the imposed mode.
+// whose amplitude is modulated in time, with a flickering density wave at the same k, gives
+// back C = U (within the bin discretisation), k_c = 1/50, the paper's A_c(t) (the mode of
+// v_z itself: the standing rolls' amplitude) and A_w(t) (the mode of v_z - <v_z>_t: only
+// the modulation).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,7 +46,7 @@ TEST(RunAnalysis, SyntheticRunFileGivesTheImposedObservables) {
     for (int ix = 0; ix < 50; ++ix) {
       const double x = ix + 0.5;
       const double c = std::cos(2 * std::numbers::pi * x / 50.0);
-      const int layers = 4 + (c > 0 ? 1 : 0);  // denser where the flow goes up
+      const int layers = 4 + (c > 0 && k % 2 == 0 ? 1 : 0);  // denser where the flow goes up, every other sample
       for (int iz = 0; iz < layers; ++iz) s.add(x, 2.5, iz + 0.5 + 0.3 * std::sin(0.1 * k), 0, 0, U * mod * c);
     }
   };
@@ -78,16 +80,25 @@ TEST(RunAnalysis, SyntheticRunFileGivesTheImposedObservables) {
     hi = std::max(hi, std::cos(2 * std::numbers::pi * (ix + 0.5) / 50.0));
     lo = std::min(lo, std::cos(2 * std::numbers::pi * (ix + 0.5) / 50.0));
   }
-  EXPECT_NEAR(j["C"].get<double>(), 0.5 * U * mean_mod * (hi - lo), 1e-9);
-  EXPECT_NEAR(j["C_star"].get<double>(), j["C"].get<double>() / (0.1 * omega), 1e-12);
+  EXPECT_NEAR(j["C_mean"].get<double>(), 0.5 * U * mean_mod * (hi - lo), 1e-9);
+  EXPECT_NEAR(j["C_star"].get<double>(), j["C_mean"].get<double>() / (0.1 * omega), 1e-12);
   EXPECT_TRUE(std::isfinite(j["C_err"].get<double>()));
-  // the density is static here (no fluctuation): S = 0 in every mode; the velocity mode
-  // fluctuates: w = U (mod - <mod>) cos -> A_c = sqrt3 U |mod - <mod>| / (2 omega)
+  // the density flickers at k = 1/50 (a square wave: harmonics 3/50, 5/50 weaker): k_c = 1/50
+  EXPECT_NEAR(j["k_c"].get<double>(), 1.0 / 50, 2e-4);
+  // A_c (Sec. sec:Amplitude, time mean kept): v_z = U mod cos(2 pi x / 50) is the mode with
+  // |a| = sqrt3 U mod / (2 omega); A_w sees only mod - <mod>
   ASSERT_EQ(r.A_c.size(), 2000u);
-  for (int k = 1; k <= 2000; k += 97)
-    EXPECT_NEAR(r.A_c[k - 1], std::sqrt(3.0) * U * std::abs(1.0 + 0.2 * std::sin(0.05 * k) - mean_mod) / (2 * omega), 1e-9);
-  EXPECT_NEAR(j["A_c_mean"].get<double>(),
-              [&] { double m = 0; for (double a : r.A_c) m += a / r.A_c.size(); return m; }(), 1e-12);
+  ASSERT_EQ(r.A_w.size(), 2000u);
+  for (int k = 1; k <= 2000; k += 97) {
+    const double mod = 1.0 + 0.2 * std::sin(0.05 * k);
+    EXPECT_NEAR(r.A_c[k - 1], std::sqrt(3.0) * U * mod / (2 * omega), 1e-4 * U / omega);
+    EXPECT_NEAR(r.A_w[k - 1], std::sqrt(3.0) * U * std::abs(mod - mean_mod) / (2 * omega), 1e-4 * U / omega);
+  }
+  EXPECT_NEAR(j["A_c_mean"].get<double>(), std::sqrt(3.0) * U * mean_mod / (2 * omega), 1e-4 * U / omega);
+  // the wall mode 1/l_x is k_c here; the flux reading weighs the upflow's extra layer
+  EXPECT_NEAR(j["A_lx_mean"].get<double>(), j["A_c_mean"].get<double>(), 1e-4 * U / omega);
+  EXPECT_GT(j["A_flux_mean"].get<double>(), j["A_col_mean"].get<double>());
+  EXPECT_EQ(j["velocity_field"], "column_mean");
   // analysis file: datasets the comparison report reads
   const auto out = std::filesystem::temp_directory_path() / "lf_obs_synthetic_RUN.analysis.h5";
   analysis::write_analysis(r, out);
@@ -95,7 +106,7 @@ TEST(RunAnalysis, SyntheticRunFileGivesTheImposedObservables) {
   for (const char* d : {"/S", "/k", "/F_v", "/tau", "/A_c", "/hist_edges", "/hist_density", "/z_cm_power"})
     EXPECT_TRUE(a.exists(d)) << d;
   EXPECT_EQ(a.shape("/hist_edges")[0], a.shape("/hist_density")[0] + 1);
-  EXPECT_NEAR(a.attr_real("/", "C"), j["C"].get<double>(), 1e-15);
+  EXPECT_NEAR(a.attr_real("/", "C_mean"), j["C_mean"].get<double>(), 1e-15);
   // the z_cm oscillation 0.3 sin(0.1 k) has frequency 0.1 / (2 pi dt) = 0.159 per time unit
   EXPECT_NEAR(j["lfo_frequency"].get<double>(), 1.0 / (2 * std::numbers::pi), 0.01);
 }

@@ -89,32 +89,35 @@ TEST(Transition, ANoisyConvectiveBranchDoesNotHideTheJump) {
   EXPECT_GT(t.delta_omega, 0.0);
 }
 
-TEST(Summary, EpsRefersToTheCrossingElseToTheTwoLineOmegaC) {
-  // the three exact lines of ThreeLinesAndTheCrossing: omega_1 = 33, omega_2 = 33.5
+TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
+  // the three exact lines of ThreeLinesAndTheCrossing: omega_1 = 33, omega_2 = 33.5; the
+  // paper's omega_c is their mean, (33 + 33.5) / 2, whatever A omega does
   auto C = [](double w) {
     return w <= 33.0 ? 0.05 * w + 1.0 : (w <= 33.5 ? 2.65 + 2.0 * (w - 33.0) : 3.65 + 0.1 * (w - 33.5));
   };
   std::vector<nlohmann::json> rows;
   for (double x : {30.0, 31.0, 32.0, 32.5, 33.1, 33.25, 33.4, 34.0, 35.0, 36.0, 38.0})
-    rows.push_back({{"omega", x}, {"boundary", "ebc"}, {"C_mean", C(x)}});
+    rows.push_back({{"omega", x}, {"boundary", "ebc"}, {"C_mean", C(x)}, {"C_t_mean", 2.0 * C(x)}});
   const auto dir = std::filesystem::temp_directory_path() / "lf_summary_eps_test";
   std::filesystem::remove_all(dir);
   // A = 0.1: <C> crosses 0.1 omega on the steep line, at (2 x 33 - 2.65) / 1.9
-  auto with_crossing = lf::granular::sweep::write_summary(rows, 0.1, dir);
-  const double wx = (2.0 * 33.0 - 2.65) / 1.9;
-  EXPECT_EQ(with_crossing["transitions"]["ebc"]["eps_from"], "crossing");
-  for (const auto& r : with_crossing["rows"])
-    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - wx) / wx, 1e-12);
-  // A = 1: <C> stays far below omega, no crossing; eps then refers to (33 + 33.5) / 2
-  auto lines = lf::granular::sweep::write_summary(rows, 1.0, dir);
-  EXPECT_EQ(lines["transitions"]["ebc"]["eps_from"], "two-line");
-  for (const auto& r : lines["rows"])
-    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - 33.25) / 33.25, 1e-9);
-  std::ifstream t(dir / "transition.csv");
-  std::string header, line;
-  std::getline(t, header);
-  std::getline(t, line);
-  EXPECT_EQ(header, "boundary,A,omega_c,omega_1,omega_2,delta_omega,omega_c_lines,omega_c_eps,eps_from");
-  EXPECT_NE(line.find(",two-line"), std::string::npos) << line;
+  auto s = lf::granular::sweep::write_summary(rows, 0.1, dir);
+  const auto& t = s["transitions"]["ebc"];
+  EXPECT_EQ(t["eps_from"], "field two-line");
+  EXPECT_NEAR(t["field"]["omega_cross"].get<double>(), (2.0 * 33.0 - 2.65) / 1.9, 1e-9);
+  EXPECT_NEAR(t["field"]["omega_c_lines"].get<double>(), 33.25, 1e-9);
+  // the time reading, twice the field one: the same kinks; it lies above 0.1 omega from the
+  // first point (2 C(30) = 5 > 3), so it has no upward crossing
+  EXPECT_NEAR(t["time"]["omega_c_lines"].get<double>(), 33.25, 1e-9);
+  EXPECT_TRUE(std::isnan(t["time"]["omega_cross"].get<double>()));
+  for (const auto& r : s["rows"]) EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - 33.25) / 33.25, 1e-9);
+  // no two lines anywhere (too few points): eps falls back to the crossing
+  rows.resize(4);
+  auto few = lf::granular::sweep::write_summary(rows, 0.1, dir);
+  EXPECT_EQ(few["transitions"]["ebc"]["eps_from"], "none");  // 30..32.5 stay below 0.1 omega: no crossing either
+  std::ifstream f(dir / "transition.csv");
+  std::string header;
+  std::getline(f, header);
+  EXPECT_EQ(header, "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from");
   std::filesystem::remove_all(dir);
 }
