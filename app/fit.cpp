@@ -1,6 +1,7 @@
 // leidenfrost fit: the noise intensity (eta of the cubic, sigma of the quintic amplitude
 // equation) from <A_c>(eps) by weighted least squares, or (eps, D) from raw samples of |a|
 // by maximum likelihood with the exact P_s. A thin layer over lf_fitting (docs/fitting.md).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/commands.hpp"
+#include "common/block_average.hpp"
 #include "common/error.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/samples.hpp"
@@ -22,9 +24,10 @@ struct FitCli {
   std::string model = "both";
   std::string data, samples, boundary, out;
   double omega_c = std::nan("");
-  bool free_omega_c = false;
+  bool free_omega_c = false, free_scale = false;
   int bootstrap = 200;
   std::size_t skip = 0, thin = 1;
+  bool independent = false;
   std::uint64_t seed = 1;
 };
 
@@ -47,6 +50,7 @@ void print_amplitude_fits(const fitting::AmplitudeFits& f) {
       fmt::print(" (bootstrap {:.2g}, {} replicates)", x.D_err_bootstrap, x.bootstrap_samples);
     if (x.has_omega_c)
       fmt::print("  omega_c = {:.5g} +- {:.2g}", x.omega_c, x.omega_c_err);
+    if (x.has_scale) fmt::print("  scale s = {:.4g} +- {:.2g}", x.scale, x.scale_err);
     fmt::print("  chi2/dof = {:.4g}/{}  AIC = {:.4g}  BIC = {:.4g}{}\n", x.chi2, x.dof, x.aic,
                x.bic, x.weighted ? "" : "  (unweighted: no A_err)");
   }
@@ -56,9 +60,9 @@ void print_amplitude_fits(const fitting::AmplitudeFits& f) {
 void print_sample_fits(const fitting::SampleFits& f) {
   for (const auto& x : f.fits)
     fmt::print("{:8s} eps = {:.4g} +- {:.2g}  {} = {:.4g} +- {:.2g}  (corr {:.2f})  log L = "
-               "{:.6g}  n = {}  AIC = {:.6g}\n",
+               "{:.6g}  n = {} (n_eff {:.0f})  AIC = {:.6g}\n",
                stationary::name(x.model), x.eps, x.eps_err, fitting::noise_name(x.model), x.D,
-               x.D_err, x.corr_eps_D, x.log_likelihood, x.n, x.aic);
+               x.D_err, x.corr_eps_D, x.log_likelihood, x.n, x.n_eff, x.aic);
   if (!f.preferred.empty()) fmt::print("preferred: {}\n", f.preferred);
 }
 
@@ -83,6 +87,7 @@ void run_fit(const FitCli& o) {
     fitting::FitOptions fo;
     fo.free_omega_c = o.free_omega_c;
     fo.omega_c = given_wc ? o.omega_c : 0.0;
+    fo.free_scale = o.free_scale;
     spdlog::info("fitting {} point(s) of {} ({}){}", d.size(), o.data,
                  d.weighted() ? "weighted by A_err" : "unweighted: no A_err column",
                  given_wc ? fmt::format(", omega_c = {}", o.omega_c)
@@ -91,8 +96,8 @@ void run_fit(const FitCli& o) {
     j = fitting::to_json(fits);
     if (!o.common.json) print_amplitude_fits(fits);
   } else {
-    if (!std::isnan(o.omega_c) || o.free_omega_c || !o.boundary.empty())
-      throw InputError("--omega-c, --free-omega-c and --boundary apply to --data, not --samples");
+    if (!std::isnan(o.omega_c) || o.free_omega_c || o.free_scale || !o.boundary.empty())
+      throw InputError("--omega-c, --free-omega-c, --free-scale and --boundary apply to --data, not --samples");
     const auto spec = fitting::parse_sample_spec(o.samples);
     const auto all = fitting::load_samples(spec);
     if (o.thin < 1) throw InputError("--thin must be >= 1");
@@ -101,9 +106,19 @@ void run_fit(const FitCli& o) {
                                    all.size(), o.samples));
     std::vector<double> r;
     for (std::size_t i = o.skip; i < all.size(); i += o.thin) r.push_back(all[i]);
-    spdlog::info("maximum-likelihood fit of {} samples from {} (skip {}, thin {})", r.size(),
-                 o.samples, o.skip, o.thin);
-    const auto fits = fitting::fit_sample_models(r, models, o.samples);
+    // A time series (the particles' A_c(t), SH's |a(t)|) is correlated: its errors are those
+    // of n_eff = var / err^2 independent samples, err the blocking error of its mean.
+    double n_eff = static_cast<double>(r.size());
+    if (!o.independent) {
+      const auto b = block_mean(r);
+      double var = 0;
+      for (double x : r) var += (x - b.mean) * (x - b.mean);
+      var /= static_cast<double>(r.size());
+      if (std::isfinite(b.error) && b.error > 0) n_eff = std::min(n_eff, var / (b.error * b.error));
+    }
+    spdlog::info("maximum-likelihood fit of {} samples from {} (skip {}, thin {}; errors for {:.0f} independent)",
+                 r.size(), o.samples, o.skip, o.thin, n_eff);
+    const auto fits = fitting::fit_sample_models(r, models, o.samples, n_eff);
     j = fitting::to_json(fits);
     if (!o.common.json) print_sample_fits(fits);
   }
@@ -134,6 +149,8 @@ void register_fit(CLI::App& app) {
   cmd->add_option("--omega-c", o->omega_c, "data in omega, with this critical frequency")
       ->type_name("W");
   cmd->add_flag("--free-omega-c", o->free_omega_c, "data in omega, omega_c fitted too");
+  cmd->add_flag("--free-scale", o->free_scale,
+                "fit the amplitude scale s too: the normal form's a = s A_c (the paper's convention: s = 1)");
   cmd->add_option("--boundary", o->boundary,
                   "keep only rows whose 'boundary' column equals this (sweep summaries)");
   cmd->add_option("--bootstrap", o->bootstrap,
@@ -144,6 +161,9 @@ void register_fit(CLI::App& app) {
                   "--samples: keep every K-th sample (a time series: K ~ 2 x its autocorrelation "
                   "time in samples makes them nearly independent)")
       ->type_name("K");
+  cmd->add_flag("--independent", o->independent,
+               "--samples: the samples are independent (an ensemble's final |a|); default: a time series, whose "
+               "errors count n_eff = var / (blocking error)^2 samples");
   cmd->add_option("--out", o->out, "also write the JSON summary to this file")->type_name("FILE.json");
   add_common_options(cmd, o->common, /*scene=*/false);
   cmd->callback([o] { run_fit(*o); });

@@ -18,6 +18,7 @@ void bootstrap(const AmplitudeData& d, const FitOptions& o, ModeFit& fit, int B,
   FitOptions ob = o;
   ob.D_start = fit.D;
   ob.omega_c_start = fit.omega_c;
+  ob.scale_start = fit.scale;
   AmplitudeData db = d;
   double s1D = 0, s2D = 0, s1w = 0, s2w = 0;
   int ok = 0;

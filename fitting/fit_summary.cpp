@@ -42,6 +42,10 @@ nlohmann::json to_json(const AmplitudeFits& f) {
     o["aic"] = x.aic;
     o["bic"] = x.bic;
     o["weighted"] = x.weighted;
+    if (x.has_scale) {
+      o["scale"] = x.scale;  // a = s A_c
+      o["scale_err"] = x.scale_err;
+    }
     if (x.has_omega_c) {
       o["omega_c"] = x.omega_c;
       o["omega_c_err"] = x.omega_c_err;
@@ -60,11 +64,11 @@ nlohmann::json to_json(const AmplitudeFits& f) {
 }
 
 SampleFits fit_sample_models(const std::vector<double>& r, const std::vector<Model>& models,
-                             const std::string& origin) {
+                             const std::string& origin, double n_eff) {
   SampleFits out;
   std::vector<Candidate> cand;
   for (Model m : models) {
-    out.fits.push_back(fit_samples(r, m, origin));
+    out.fits.push_back(fit_samples(r, m, origin, n_eff));
     cand.push_back({stationary::name(m), out.fits.back().aic, out.fits.back().bic});
   }
   if (out.fits.size() > 1) out.preferred = preferred(cand);
@@ -82,6 +86,8 @@ nlohmann::json to_json(const SampleFits& f) {
                                     {"corr_eps_" + p, x.corr_eps_D},
                                     {"log_likelihood", x.log_likelihood},
                                     {"n", x.n},
+                                    {"n_eff", x.n_eff},
+                                    {"scale", x.scale},
                                     {"aic", x.aic},
                                     {"bic", x.bic}};
   }

@@ -9,7 +9,7 @@
 //    "preferred": "cubic" | "quintic"  (when both were fitted)}
 // Maximum likelihood (fit --samples):
 //   {"cubic": {"eps", "eps_err", "eta", "eta_err", "corr_eps_eta", "log_likelihood", "n",
-//              "aic", "bic"}, "quintic": {...}, "preferred"}
+//              "n_eff", "scale", "aic", "bic"}, "quintic": {...}, "preferred"}
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,8 +38,9 @@ struct SampleFits {
   std::vector<SampleFit> fits;
   std::string preferred;
 };
+// n_eff: the independent-sample count the errors assume (0: every sample independent).
 SampleFits fit_sample_models(const std::vector<double>& r, const std::vector<Model>& models,
-                             const std::string& origin);
+                             const std::string& origin, double n_eff = 0);
 nlohmann::json to_json(const SampleFits& f);
 
 }  // namespace lf::fitting

@@ -36,7 +36,7 @@ int residual_df(const gsl_vector* x, void* params, gsl_matrix* J) {
   const auto* pr = static_cast<const Problem*>(params);
   const double* p = x->data;
   if (pr->curve->free_omega_c && !(p[1] > 0)) return GSL_EDOM;
-  double g[2];
+  double g[3];
   for (std::size_t i = 0; i < pr->d->size(); ++i) {
     pr->curve->gradient(pr->d->x[i], p, g);
     for (int j = 0; j < pr->curve->n_params(); ++j) gsl_matrix_set(J, i, j, g[j]);
@@ -54,7 +54,8 @@ double chi2_at(const AmplitudeData& d, const ModeCurve& c, const double* p) {
 }
 
 // Coarse grid over log D (and omega_c across the data range): a start inside the basin
-// of the global minimum, so LM never has to cross a plateau of the mode curve.
+// of the global minimum, so LM never has to cross a plateau of the mode curve. A free scale
+// is set at each grid point to its best value for that curve (the curve is linear in 1/s).
 std::vector<double> grid_start(const AmplitudeData& d, const ModeCurve& c) {
   double xmin = d.x[0], xmax = d.x[0];
   for (double v : d.x) xmin = std::min(xmin, v), xmax = std::max(xmax, v);
@@ -65,6 +66,17 @@ std::vector<double> grid_start(const AmplitudeData& d, const ModeCurve& c) {
     if (c.free_omega_c) p[1] = xmin + (xmax - xmin) * (nw == 1 ? 0.5 : double(iw) / (nw - 1));
     for (int id = 0; id < nd; ++id) {
       p[0] = std::log(1e-12) + (std::log(1.0) - std::log(1e-12)) * id / (nd - 1);
+      if (c.free_scale) {
+        p[c.scale_index()] = 0.0;
+        double num = 0, den = 0;  // A ~ m / s: 1/s = sum w A m / sum w m^2
+        for (std::size_t i = 0; i < d.size(); ++i) {
+          const double m = c.value(d.x[i], p.data()), w = d.weighted() ? 1.0 / (d.A_err[i] * d.A_err[i]) : 1.0;
+          num += w * d.A[i] * m;
+          den += w * m * m;
+        }
+        if (!(num > 0 && den > 0)) continue;
+        p[c.scale_index()] = -std::log(num / den);
+      }
       const double s = chi2_at(d, c, p.data());
       if (s < best_chi2) best_chi2 = s, best = p;
     }
@@ -74,7 +86,7 @@ std::vector<double> grid_start(const AmplitudeData& d, const ModeCurve& c) {
 
 }  // namespace
 
-double ModeFit::value_at_eps(double eps) const { return stationary::mode(model, eps, D); }
+double ModeFit::value_at_eps(double eps) const { return stationary::mode(model, eps, D) / scale; }
 
 ModeFit fit_mode(const AmplitudeData& d, Model m, const FitOptions& o) {
   ModeFit r;
@@ -83,6 +95,7 @@ ModeFit fit_mode(const AmplitudeData& d, Model m, const FitOptions& o) {
   r.curve.abscissa = d.abscissa;
   r.curve.free_omega_c = o.free_omega_c;
   r.curve.omega_c = o.omega_c;
+  r.curve.free_scale = o.free_scale;
   if (o.free_omega_c && d.abscissa != Abscissa::Omega)
     throw InputError(d.origin + ": omega_c can only be fitted to data in omega");
   if (d.abscissa == Abscissa::Omega && !o.free_omega_c && !(o.omega_c > 0))
@@ -102,6 +115,7 @@ ModeFit fit_mode(const AmplitudeData& d, Model m, const FitOptions& o) {
   if (o.D_start) {
     p0 = {std::log(*o.D_start)};
     if (o.free_omega_c) p0.push_back(o.omega_c_start.value_or(o.omega_c));
+    if (o.free_scale) p0.push_back(std::log(o.scale_start.value_or(1.0)));
   } else {
     p0 = grid_start(d, r.curve);
   }
@@ -179,6 +193,12 @@ ModeFit fit_mode(const AmplitudeData& d, Model m, const FitOptions& o) {
   r.has_omega_c = o.free_omega_c;
   r.omega_c = o.free_omega_c ? r.p[1] : (d.abscissa == Abscissa::Omega ? o.omega_c : 0.0);
   r.omega_c_err = o.free_omega_c ? std::sqrt(r.cov[1][1]) : 0.0;
+  r.has_scale = o.free_scale;
+  if (o.free_scale) {
+    const int si = r.curve.scale_index();
+    r.scale = std::exp(r.p[si]);
+    r.scale_err = r.scale * std::sqrt(r.cov[si][si]);  // delta method, as D_err
+  }
   r.aic = aic(chi2, k, n, d.weighted());
   r.bic = bic(chi2, k, n, d.weighted());
   r.fitted.resize(n);

@@ -14,19 +14,22 @@ namespace lf::fitting {
 struct FitOptions {
   bool free_omega_c = false;  // data in omega, omega_c a parameter
   double omega_c = 0;         // data in omega, omega_c given (> 0)
+  bool free_scale = false;    // fit the amplitude scale s of a = s A_c too (models.hpp)
   // Start here instead of the grid search (the bootstrap restarts from the best fit).
-  std::optional<double> D_start, omega_c_start;
+  std::optional<double> D_start, omega_c_start, scale_start;
   int max_iter = 500;
 };
 
 struct ModeFit {
   Model model = Model::Cubic;
   ModeCurve curve;
-  std::vector<double> p;                 // log D [, omega_c]
+  std::vector<double> p;                 // log D [, omega_c] [, log s]
   std::vector<std::vector<double>> cov;  // covariance of p
   double D = 0, D_err = 0;               // D_err = D * se(log D) (delta method)
   bool has_omega_c = false;
   double omega_c = 0, omega_c_err = 0;
+  bool has_scale = false;
+  double scale = 1, scale_err = 0;  // s of a = s A_c (1, exactly, in the paper's convention)
   double chi2 = 0;  // sum of squared weighted residuals (RSS when unweighted)
   std::size_t n = 0;
   int dof = 0;

@@ -185,7 +185,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
     for (const auto& f : d["amplitude_fits"]) {
       const std::string label = html_escape(f["label"].get<std::string>());
       if (f.contains("error")) {
-        rows.push_back({label, "fit failed", html_escape(f["error"].get<std::string>()), "", "", "", "", ""});
+        rows.push_back({label, "fit failed", html_escape(f["error"].get<std::string>()), "", "", "", "", "", ""});
         continue;
       }
       const auto& r = f["result"];
@@ -203,12 +203,13 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
                         x.contains("omega_c")      ? pm(x, "omega_c")
                         : f.value("x_name", "") == "omega" ? std::string("given")
                                                            : std::string("&ndash; (data in &epsilon;)"),
+                        x.contains("scale") ? pm(x, "scale") : std::string("1 (paper)"),
                         num(x["chi2"]) + " / " + num(x["dof"]), num(x["aic"]),
                         r.value("preferred", "") == m ? "preferred" : ""});
       }
     }
     pg.table({"data", "model", "&eta; or &sigma; (Jacobian error)", "paper", "&omega;<sub>c</sub>",
-              "&chi;<sup>2</sup> / dof", "AIC", ""},
+              "scale s (a = s A<sub>c</sub>)", "&chi;<sup>2</sup> / dof", "AIC", ""},
              rows);
   }
 
@@ -227,13 +228,24 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
         if (!f["result"].contains(m)) continue;
         const auto& x = f["result"][m];
         const std::string p = std::string(m) == "cubic" ? "eta" : "sigma";
+        const bool has_lambda = f.contains("lambda") && f["lambda"].contains(m) && f["lambda"][m].is_number();
         rows.push_back({html_escape(f["input"].get<std::string>()), m, pm(x, "eps"), pm(x, p),
-                        num(x["log_likelihood"], "{:.7g}"), num(x["n"], "{:.0f}"),
+                        num(x["log_likelihood"], "{:.7g}"),
+                        num(x["n"], "{:.0f}") + " (" + num(x.value("n_eff", json()), "{:.0f}") + ")",
+                        f.contains("eps_point") ? num(f["eps_point"], "{:.3g}") : "&ndash;",
+                        has_lambda ? num(f["lambda"][m], "{:.3g}") : "&ndash;",
                         f["result"].value("preferred", "") == m ? "preferred" : ""});
       }
-    pg.table({"samples", "model", "&epsilon;", "&eta; or &sigma;", "log L", "n", ""}, rows);
-    pg.p("Maximum likelihood with the exact P<sub>s</sub>; errors assume independent samples "
-         "(a correlated time series has fewer effective samples).");
+    pg.table({"samples", "model", "&epsilon;&prime;", "&eta;&prime; or &sigma;&prime;", "log L",
+              "n (n<sub>eff</sub>)", "&epsilon; of the point", "&lambda;", ""},
+             rows);
+    pg.p("Maximum likelihood with the exact P<sub>s</sub> on the raw samples r = &lambda;|a|; the family is "
+         "closed under that change of scale (quintic: &epsilon;&prime; = &epsilon;&lambda;<sup>4</sup>, "
+         "&sigma;&prime; = &sigma;&lambda;<sup>6</sup>; cubic: &epsilon;&prime; = &epsilon;&lambda;<sup>2</sup>, "
+         "&eta;&prime; = &eta;&lambda;<sup>4</sup>), so &lambda; follows from &epsilon;&prime; and the point's "
+         "own &epsilon; (&ndash;: unknown, or of the other sign). A &lambda; constant across &epsilon; is the "
+         "test that the particles follow the model. Errors are those of n<sub>eff</sub> independent samples "
+         "(blocking of the series).");
   }
 
   // --- cost

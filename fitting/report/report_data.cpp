@@ -5,13 +5,16 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "common/error.hpp"
+#include "common/block_average.hpp"
 #include "common/h5.hpp"
+#include "common/histogram.hpp"
 #include "continuum/stationary/stationary.hpp"
 #include "common/summary_columns.hpp"
 #include "fitting/data_table.hpp"
@@ -153,38 +156,43 @@ void gather_sweeps(const Scene& sc, json& out) {
       }
       sweeps.push_back(s);
 
-      // <A_c>(eps): cubic and quintic fits.
-      if (!g.table.first_of({"A_c_mean", "A"}).empty()) {
-        json f{{"label", g.label}};
-        try {
-          DataSelection sel;
-          FitOptions fo;
-          fo.free_omega_c = sc.boolean("fit.free_omega_c");
-          fo.omega_c = sc.real("fit.omega_c");
-          sel.want_omega = fo.free_omega_c || fo.omega_c > 0;
-          AmplitudeData d = amplitude_data(g.table, sel);
-          const auto r = fit_amplitudes(d, models, fo, static_cast<int>(sc.integer("fit.bootstrap")),
-                                        static_cast<std::uint64_t>(sc.integer("fit.seed")));
-          f["result"] = to_json(r);
-          f["x_name"] = d.abscissa == Abscissa::Omega ? "omega" : "eps";
-          f["x"] = d.x;
-          f["A"] = d.A;
-          f["A_err"] = d.A_err;
-          const auto [lo, hi] = std::minmax_element(d.x.begin(), d.x.end());
-          const auto xs = linspace(*lo, *hi, 300);
-          json curves;
-          curves["x"] = xs;
-          for (const auto& m : r.fits) {
-            std::vector<double> y;
-            for (double x : xs) y.push_back(m.curve.value(x, m.p.data()));
-            curves[stationary::name(m.model)] = y;
+      // <A_c>(eps): cubic and quintic fits, in the paper's convention (a = A_c) and, where
+      // asked, with a free amplitude scale (a = s A_c)
+      if (!g.table.first_of({"A_c_mean", "A"}).empty())
+        for (const bool free_scale : {false, sc.boolean("fit.free_scale")}) {
+          if (free_scale && fits.size() && fits.back().value("free_scale", false)) continue;
+          json f{{"label", g.label + (free_scale ? " (free scale a = s A_c)" : "")}, {"free_scale", free_scale}};
+          try {
+            DataSelection sel;
+            FitOptions fo;
+            fo.free_omega_c = sc.boolean("fit.free_omega_c");
+            fo.omega_c = sc.real("fit.omega_c");
+            fo.free_scale = free_scale;
+            sel.want_omega = fo.free_omega_c || fo.omega_c > 0;
+            AmplitudeData d = amplitude_data(g.table, sel);
+            const auto r = fit_amplitudes(d, models, fo, static_cast<int>(sc.integer("fit.bootstrap")),
+                                          static_cast<std::uint64_t>(sc.integer("fit.seed")));
+            f["result"] = to_json(r);
+            f["x_name"] = d.abscissa == Abscissa::Omega ? "omega" : "eps";
+            f["x"] = d.x;
+            f["A"] = d.A;
+            f["A_err"] = d.A_err;
+            const auto [lo, hi] = std::minmax_element(d.x.begin(), d.x.end());
+            const auto xs = linspace(*lo, *hi, 300);
+            json curves;
+            curves["x"] = xs;
+            for (const auto& m : r.fits) {
+              std::vector<double> y;
+              for (double x : xs) y.push_back(m.curve.value(x, m.p.data()));
+              curves[stationary::name(m.model)] = y;
+            }
+            f["curves"] = curves;
+          } catch (const InputError& e) {
+            f["error"] = e.what();
           }
-          f["curves"] = curves;
-        } catch (const InputError& e) {
-          f["error"] = e.what();
+          fits.push_back(f);
+          if (!free_scale && !sc.boolean("fit.free_scale")) break;
         }
-        fits.push_back(f);
-      }
 
       // tau_v below onset: omega tau_v ~ |eps|^-xi.
       if (g.table.has("tau_v") && g.table.has("eps")) {
@@ -371,21 +379,51 @@ void gather_ps(const Scene& sc, json& out) {
   out["ps"]["mle"] = json::array();
   out["fit_model"] = sc.str("fit.model");
   const auto models = models_from_option(sc.str("fit.model"));
+  // omega_c of the particles, for each sample file's eps: the report's fit.omega_c, else the
+  // first sweep's (its eps = (omega - omega_c)/omega_c)
+  double omega_c = sc.real("fit.omega_c");
+  if (!(omega_c > 0))
+    for (const auto& sw : out["sweeps"])
+      if (sw.contains("omega_c") && sw["omega_c"].is_number()) {
+        omega_c = sw["omega_c"].get<double>();
+        break;
+      }
   for (const auto& spec : sc.string_list("inputs.particle_samples")) {
     try {
-      const auto r = load_samples(parse_sample_spec(spec));
-      const auto fits = fit_sample_models(r, models, spec);
-      // Histogram: Freedman-Diaconis-like bin count, clamped to [10, 80].
-      const double hi = *std::max_element(r.begin(), r.end());
-      const int nb = std::clamp(static_cast<int>(std::sqrt(double(r.size()))), 10, 80);
-      std::vector<double> edges(nb + 1), dens(nb, 0.0);
-      for (int i = 0; i <= nb; ++i) edges[i] = hi * 1.0001 * i / nb;
-      for (double x : r) dens[std::min(nb - 1, static_cast<int>(x / edges[nb] * nb))] += 1;
-      for (auto& v : dens) v /= double(r.size()) * (edges[1] - edges[0]);
+      const auto parsed = parse_sample_spec(spec);
+      const auto r = load_samples(parsed);
+      // A_c(t) is a time series: its errors count n_eff = var / (blocking error)^2 samples
+      const auto b = block_mean(r);
+      double var = 0;
+      for (double x : r) var += (x - b.mean) * (x - b.mean);
+      var /= static_cast<double>(r.size());
+      const double n_eff = std::isfinite(b.error) && b.error > 0 ? std::min<double>(r.size(), var / (b.error * b.error))
+                                                                 : static_cast<double>(r.size());
+      const auto fits = fit_sample_models(r, models, spec, n_eff);
+      const auto h = histogram_from_zero(r, static_cast<std::size_t>(std::clamp(
+                                                static_cast<int>(std::sqrt(double(r.size()))), 10, 80)));
       out["ps"]["histograms"].push_back(
-          {{"label", "particles (" + spec + ")"}, {"source", "particles"}, {"edges", edges},
-           {"density", dens}});
-      out["ps"]["mle"].push_back({{"input", spec}, {"result", to_json(fits)}});
+          {{"label", "particles (" + spec + ")"}, {"source", "particles"}, {"edges", h.edges},
+           {"density", h.density()}});
+      json mle{{"input", spec}, {"result", to_json(fits)}};
+      // The P_s families are closed under r = lambda a (quintic: eps' = eps lambda^4, cubic:
+      // eps' = eps lambda^2): the MLE's eps' against the point's own eps gives lambda.
+      std::optional<double> omega;
+      try {
+        H5Reader f(parsed.file);
+        omega = try_attr(f, {"omega"});
+      } catch (const InputError&) {
+      }
+      if (omega && omega_c > 0) {
+        const double e = (*omega - omega_c) / omega_c;
+        mle["eps_point"] = e;
+        for (const auto& f : fits.fits) {
+          const double ratio = f.eps / e;
+          const int m = stationary::order(f.model);
+          mle["lambda"][stationary::name(f.model)] = ratio > 0 ? json(std::pow(ratio, 1.0 / (2 * m))) : json(nullptr);
+        }
+      }
+      out["ps"]["mle"].push_back(mle);
       for (const auto& f : fits.fits)
         out["ps"]["curves"].push_back(ps_curve(
             fmt::format("exact P_s, {} MLE of particles: eps = {:.3g}, {} = {:.3g}",

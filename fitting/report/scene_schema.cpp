@@ -35,6 +35,8 @@ const SceneSchema& report_schema() {
     s.real("fit.omega_c", 0.0, 0.0, 1e4, "1/sqrt(d/g)",
            "fit in omega with this omega_c (0: fit the eps column as written)");
     s.boolean("fit.free_omega_c", false, "fit in omega with omega_c a free parameter");
+    s.boolean("fit.free_scale", true,
+              "also fit with a free amplitude scale s (a = s A_c) beside the paper's convention (s = 1)");
     s.integer("fit.bootstrap", 200, 0, 100000, "bootstrap replicates per fit (0: none)");
     s.integer("fit.seed", 1, 0, (std::int64_t{1} << 62), "seed of the bootstrap");
     s.real("fit.tau_eps_max", -0.005, -1.0, 0.0, "1",

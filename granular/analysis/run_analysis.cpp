@@ -9,7 +9,7 @@
 #include "common/h5.hpp"
 #include "common/provenance.hpp"
 #include "common/scene.hpp"
-#include "granular/analysis/block_average.hpp"
+#include "common/block_average.hpp"
 #include "granular/analysis/convection_intensity.hpp"
 #include "granular/scene_schema.hpp"
 

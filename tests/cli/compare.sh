@@ -87,11 +87,15 @@ $PY - "$T/out/report_data.json" <<'PYEOF' || fail "report data"
 import json, sys
 d = json.load(open(sys.argv[1]))
 fits = {f["label"]: f for f in d["amplitude_fits"]}
-assert len(fits) == 2, fits.keys()                              # one fit per boundary
+assert len(fits) == 4, fits.keys()        # per boundary: the paper's convention and a free scale
 for lab, f in fits.items():
     q = f["result"]["quintic"]
     assert f["result"]["preferred"] == "quintic", (lab, f["result"])
     assert abs(q["sigma"] - 8e-4) < min(3 * q["sigma_err"], 0.05 * 8e-4), (lab, q)
+    # the data were made with a = A_c: a free scale must come out 1
+    assert f["free_scale"] == ("scale" in q), (lab, q)
+    if f["free_scale"]:
+        assert abs(q["scale"] - 1) < max(3 * q["scale_err"], 0.02), (lab, q)
 for t in d["tau_fits"]:
     assert abs(t["xi"] - 0.6) < max(3 * t["xi_err"], 0.03), t
 for s in d["sweeps"]:

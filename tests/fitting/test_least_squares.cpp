@@ -176,3 +176,28 @@ TEST(Json, KeysAsSpecified) {
   EXPECT_FALSE(one.contains("quintic"));
   EXPECT_THROW(models_from_option("sextic"), InputError);
 }
+
+// The free amplitude scale: data made as A_c = mode(eps, sigma) / s with s = 3 (the normal
+// form's a is 3 A_c) give back s and sigma; the paper's convention (s = 1) cannot fit them.
+TEST(LeastSquares, FreeScaleRecoversTheAmplitudeScale) {
+  AmplitudeData d;
+  d.origin = "scaled";
+  d.abscissa = Abscissa::Eps;
+  const double s_true = 3.0, sigma = 8e-4;
+  for (double e = -0.06; e <= 0.2001; e += 0.02) {
+    d.x.push_back(e);
+    const double a = stationary::mode(Model::Quintic, e, sigma) / s_true;
+    d.A.push_back(a);
+    d.A_err.push_back(0.02 * a);
+  }
+  FitOptions fo;
+  fo.free_scale = true;
+  const auto f = fit_mode(d, Model::Quintic, fo);
+  ASSERT_TRUE(f.has_scale);
+  EXPECT_NEAR(f.scale, s_true, 3 * f.scale_err);
+  EXPECT_NEAR(f.scale, s_true, 0.05);
+  EXPECT_NEAR(f.D, sigma, 3 * f.D_err);
+  EXPECT_LT(f.chi2 / f.dof, 1e-6);  // exact data
+  const auto paper = fit_mode(d, Model::Quintic, FitOptions{});
+  EXPECT_GT(paper.chi2 / paper.dof, 100.0);
+}

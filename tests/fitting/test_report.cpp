@@ -94,10 +94,15 @@ Scene scene_for(const Inputs& in) {
 TEST(Report, GathersFitsHistogramsCostsAndMissing) {
   const auto in = write_inputs();
   const auto d = gather_report_data(scene_for(in));
-  ASSERT_EQ(d["amplitude_fits"].size(), 1u);
+  ASSERT_EQ(d["amplitude_fits"].size(), 2u);  // the paper's convention, then a free scale
   const auto& q = d["amplitude_fits"][0]["result"]["quintic"];
   EXPECT_NEAR(q["sigma"].get<double>(), 8e-4, 1e-9);  // exact data: exact sigma
   EXPECT_EQ(d["amplitude_fits"][0]["result"]["preferred"], "quintic");
+  EXPECT_FALSE(q.contains("scale"));
+  // the data were made with a = A_c: the free scale is 1 and sigma unchanged
+  const auto& qs = d["amplitude_fits"][1]["result"]["quintic"];
+  EXPECT_NEAR(qs["scale"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(qs["sigma"].get<double>(), 8e-4, 1e-8);
   EXPECT_NEAR(d["sweeps"][0]["omega_c"].get<double>(), 33.4, 1e-9);
   ASSERT_EQ(d["ps"]["histograms"].size(), 1u);
   EXPECT_EQ(d["ps"]["histograms"][0]["source"], "langevin");

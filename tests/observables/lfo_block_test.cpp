@@ -6,9 +6,10 @@
 #include <numbers>
 
 #include "common/rng.hpp"
-#include "granular/analysis/block_average.hpp"
+#include "common/block_average.hpp"
 #include "granular/analysis/low_frequency_oscillation.hpp"
 
+using namespace lf;
 using namespace lf::granular::analysis;
 
 TEST(LowFrequencyOscillation, RecoversTheFrequency) {

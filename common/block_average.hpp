@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-namespace lf::granular::analysis {
+namespace lf {
 
 struct MeanError {
   double mean = 0;
@@ -21,4 +21,4 @@ struct MeanError {
 MeanError block_mean(std::span<const double> x, std::size_t min_blocks = 16);
 MeanError over_blocks(std::span<const double> per_block);
 
-}  // namespace lf::granular::analysis
+}  // namespace lf

@@ -1,9 +1,9 @@
-#include "granular/analysis/block_average.hpp"
+#include "common/block_average.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace lf::granular::analysis {
+namespace lf {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -52,4 +52,4 @@ MeanError over_blocks(std::span<const double> v) {
   return {m, std::sqrt(s2 / static_cast<double>(n - 1) / static_cast<double>(n)), n};
 }
 
-}  // namespace lf::granular::analysis
+}  // namespace lf
