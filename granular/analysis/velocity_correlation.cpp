@@ -39,41 +39,56 @@ VelocityCorrelationResult VelocityCorrelation::compute(std::span<const double> v
     throw std::invalid_argument("VelocityCorrelation: array sizes do not match");
   VelocityCorrelationResult r;
   const std::size_t max_lag = nw_ / 2;
-  std::vector<double> acc(max_lag + 1, 0.0);
+  // acc[m]: sum over bins, components and window pairs (t, t + m) of dv(t) dv(t + m);
+  // pairs[m]: how many such pairs had both windows occupied.
+  std::vector<double> acc(max_lag + 1, 0.0), pairs(max_lag + 1, 0.0), bin_pairs(max_lag + 1, 0.0);
   RealFft& f = fft_->f;
   const int L = f.size();
+  // lagged sums of a zero-padded series by FFT: in[m] <- sum_t y(t) y(t + m), m <= max_lag
+  const auto lag_sums = [&](auto&& value, std::vector<double>& out) {
+    double* in = f.real();
+    for (int i = 0; i < L; ++i) in[i] = 0.0;
+    for (std::size_t w = 0; w < nw_; ++w) in[w] = value(w);
+    f.forward();
+    fftw_complex* s = f.spectrum();
+    for (int k = 0; k <= L / 2; ++k) {
+      s[k][0] = s[k][0] * s[k][0] + s[k][1] * s[k][1];
+      s[k][1] = 0.0;
+    }
+    f.backward();  // in[m] = L * sum_t y(t) y(t + m)
+    for (std::size_t lag = 0; lag <= max_lag; ++lag) out[lag] += in[lag] / L;
+  };
   for (std::size_t b = 0; b < nb_; ++b) {
     if (!(occupancy[b] >= opt.min_occupancy)) continue;
+    std::size_t occupied = 0;
+    for (std::size_t w = 0; w < nw_; ++w) occupied += count[w * nb_ + b] > 0 ? 1 : 0;
+    if (occupied == 0) continue;
     ++r.bins_used;
+    const auto occ = [&](std::size_t w) { return count[w * nb_ + b] > 0 ? 1.0 : 0.0; };
     for (const auto* v : {&vx, &vz}) {
       // <v>_t over the windows where the bin held particles
-      double m = 0, n = 0;
+      double m = 0;
       for (std::size_t w = 0; w < nw_; ++w)
-        if (count[w * nb_ + b] > 0) {
-          m += (*v)[w * nb_ + b];
-          n += 1;
-        }
-      if (n == 0) continue;
-      m /= n;
-      double* in = f.real();
-      for (int i = 0; i < L; ++i) in[i] = 0.0;
-      for (std::size_t w = 0; w < nw_; ++w)
-        in[w] = count[w * nb_ + b] > 0 ? (*v)[w * nb_ + b] - m : 0.0;
-      f.forward();
-      fftw_complex* s = f.spectrum();
-      for (int k = 0; k <= L / 2; ++k) {
-        s[k][0] = s[k][0] * s[k][0] + s[k][1] * s[k][1];
-        s[k][1] = 0.0;
-      }
-      f.backward();  // in[m] = L * sum_t dv(t) dv(t + m)
-      for (std::size_t lag = 0; lag <= max_lag; ++lag) acc[lag] += in[lag] / L;
+        if (count[w * nb_ + b] > 0) m += (*v)[w * nb_ + b];
+      m /= static_cast<double>(occupied);
+      lag_sums([&](std::size_t w) { return count[w * nb_ + b] > 0 ? (*v)[w * nb_ + b] - m : 0.0; }, acc);
     }
+    // pairs with both windows occupied, once per component
+    std::vector<double>& pb = bin_pairs;
+    std::fill(pb.begin(), pb.end(), 0.0);
+    if (occupied == nw_)
+      for (std::size_t lag = 0; lag <= max_lag; ++lag) pb[lag] = static_cast<double>(nw_ - lag);
+    else
+      lag_sums(occ, pb);
+    for (std::size_t lag = 0; lag <= max_lag; ++lag) pairs[lag] += 2.0 * pb[lag];
   }
   r.tau.resize(max_lag + 1);
   r.F.resize(max_lag + 1);
   for (std::size_t lag = 0; lag <= max_lag; ++lag) {
     r.tau[lag] = static_cast<double>(lag) * dt_;
-    r.F[lag] = acc[lag] / static_cast<double>(nw_ - lag);
+    // round-off of the FFT pair count: it is an integer
+    const double np = std::round(pairs[lag]);
+    r.F[lag] = np > 0 ? acc[lag] / np : kNaN;
   }
   const double F0 = r.F.empty() ? 0.0 : r.F[0];
   for (double& x : r.F) x = F0 > 0 ? x / F0 : kNaN;

@@ -2,12 +2,16 @@
 // Self-correlation of the fluctuating velocity field (Sec. sec:ConvectionTransient):
 //   F_v(tau) = c_F < delta v(x, t + tau) . delta v(x, t) >_{x, t},  F_v(0) = 1,
 //   delta v = v(x, t) - <v(x, t)>_t,
-// over the short-time (window-averaged) fields v = (v_x, v_z), arrays [window][bin].
+// over the short-time (window-averaged) fields v = (v_x, v_z), arrays [window][bin]. The
+// paper writes the mean as <.>_x ("with delta v = v(x, t) - <v(x, t)>_t, and c_F a
+// normalization constant such that F_v(0) = 1"); tau is a lag, so the mean runs over t too.
 // Only bins whose mean occupancy is at least `min_occupancy` particles per sample over the
-// run are used (the bed, not the dilute gas; threshold as in convection_intensity); in a
-// window where such a bin is empty its delta v is taken as 0. The lag sum over t is done
-// by FFT (FFTW, zero-padded, planned once per object) and divided by the number of pairs
-// (n_w - m) at lag m.
+// run are used (the bed, not the dilute gas; threshold as in convection_intensity).
+// <.>_{x,t} is the mean over the (bin, window pair) products that exist: at lag m the sum of
+// delta v(t + m) . delta v(t) over bins and t is divided by the number of pairs whose two
+// windows both held particles (n_w - m per bin when none is empty; an empty window has no
+// velocity, so it adds neither to the sum nor to the count). <v>_t is taken over a bin's
+// occupied windows. Lag sums by FFT (FFTW, zero-padded, planned once per object).
 // tau_v: from F_v ~ exp(-tau / tau_v) on its long-time decay ("an initial quick,
 // power-law-like decay followed by a slower exponential decrease", sec:ConvectionTransient),
 // a least-squares line through ln F_v (GSL gsl_fit_linear) on the fit window:

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "common/rng.hpp"
 #include "granular/analysis/velocity_correlation.hpp"
@@ -98,4 +99,91 @@ TEST(VelocityCorrelation, TwoTimeSignalGivesTheSlowTime) {
   EXPECT_GE(res.fit.window_lo, dt);
   // the window ends near where the slow part meets the floor
   EXPECT_NEAR(res.fit.window_hi, tau_s * std::log(qs / res.fit.floor), 0.6);
+}
+
+// A short series with an exactly known autocovariance. In each bin b and component c,
+//   v = 2 + sum_p a_p cos(2 pi p w / n_w + phi_pbc),  phi_pbc = 2 pi q_p b / n_b + c,
+// over n_w = 48 windows, p in {1, 3}. The phases are spread evenly over the n_b bins, so the
+// bin sum of every product v(t) v(t + m) is exactly n_b sum_p a_p^2 / 2 cos(2 pi p m / n_w)
+// for each t (the random-phase sinusoid's autocovariance, here with no sampling error), and
+// each bin's time mean is exactly 2. Hence F_v(m) = sum_p a_p^2 cos(2 pi p m / n_w) / sum_p
+// a_p^2 to round-off at every lag m <= n_w / 2. Dividing the lag sum by n_w instead of the
+// n_w - m pairs would give (n_w - m) / n_w times that (0.5 at m = 24).
+namespace {
+struct PhaseSeries {
+  static constexpr std::size_t nw = 48, nb = 8;
+  static constexpr double a1 = 1.0, a3 = 0.6;
+  std::vector<double> vx, vz, cnt, occ;
+  PhaseSeries() : vx(nw * nb), vz(nw * nb), cnt(nw * nb, 30.0), occ(nb, 1.0) {
+    const double tp = 2 * std::numbers::pi;
+    for (std::size_t b = 0; b < nb; ++b)
+      for (std::size_t w = 0; w < nw; ++w)
+        for (int c = 0; c < 2; ++c) {
+          const double ph1 = tp * 1.0 * b / nb + c, ph3 = tp * 3.0 * b / nb + 0.5 * c;
+          (c == 0 ? vx : vz)[w * nb + b] =
+              2.0 + a1 * std::cos(tp * 1.0 * w / nw + ph1) + a3 * std::cos(tp * 3.0 * w / nw + ph3);
+        }
+  }
+  static double exact(std::size_t m) {
+    const double tp = 2 * std::numbers::pi;
+    return (a1 * a1 * std::cos(tp * 1.0 * m / nw) + a3 * a3 * std::cos(tp * 3.0 * m / nw)) / (a1 * a1 + a3 * a3);
+  }
+};
+}  // namespace
+
+TEST(VelocityCorrelation, ShortSeriesWithKnownAutocovarianceFixesTheLagNormalisation) {
+  PhaseSeries s;
+  VelocityCorrelation vc(s.nw, s.nb, 1.0);
+  const auto res = vc.compute(s.vx, s.vz, s.cnt, s.occ);
+  ASSERT_EQ(res.F.size(), s.nw / 2 + 1);
+  EXPECT_EQ(res.bins_used, s.nb);
+  for (std::size_t m = 0; m < res.F.size(); ++m) EXPECT_NEAR(res.F[m], PhaseSeries::exact(m), 1e-12) << m;
+}
+
+// Windows where the bins are empty carry no velocity: with windows 5 and 29 empty everywhere
+// (half a series apart, so the occupied windows' mean stays exactly 2 for the odd modes), the
+// pairs that exist still give the exact autocovariance; the velocities stored there are junk
+// and must not enter.
+TEST(VelocityCorrelation, EmptyWindowsLeaveThePairCount) {
+  PhaseSeries s;
+  for (std::size_t w : {5u, 29u})
+    for (std::size_t b = 0; b < s.nb; ++b) {
+      s.cnt[w * s.nb + b] = 0.0;
+      s.vx[w * s.nb + b] = 1e3;
+      s.vz[w * s.nb + b] = -1e3;
+    }
+  VelocityCorrelation vc(s.nw, s.nb, 1.0);
+  const auto res = vc.compute(s.vx, s.vz, s.cnt, s.occ);
+  for (std::size_t m = 0; m < res.F.size(); ++m) EXPECT_NEAR(res.F[m], PhaseSeries::exact(m), 1e-12) << m;
+}
+
+// tau_v_err against the exact error of a straight-line fit: ln F = ln 0.8 - t / 3 plus
+// Gaussian noise of known sigma on lags 1 .. 40 (all in the window, no peeling). The slope's
+// standard deviation is sigma / sqrt(sum (t - <t>)^2), so tau_v's is tau^2 times that (delta
+// method, sigma small). Both the reported errors and the scatter of tau_v over realisations
+// must match it.
+TEST(VelocityCorrelation, FitErrorMatchesTheExactLineFitError) {
+  const double tau = 3.0, sigma = 0.02, dt = 0.5;
+  const int nlag = 40, reps = 400;
+  std::vector<double> t;
+  for (int m = 0; m <= nlag; ++m) t.push_back(dt * m);
+  double tm = 0, sxx = 0;
+  for (int m = 1; m <= nlag; ++m) tm += t[m] / nlag;
+  for (int m = 1; m <= nlag; ++m) sxx += (t[m] - tm) * (t[m] - tm);
+  const double exact = tau * tau * sigma / std::sqrt(sxx);
+  lf::Rng rng(3, 1);
+  double err_mean = 0, s1 = 0, s2 = 0;
+  for (int r = 0; r < reps; ++r) {
+    std::vector<double> F{1.0};
+    for (int m = 1; m <= nlag; ++m) F.push_back(0.8 * std::exp(-t[m] / tau + sigma * rng.normal()));
+    const auto fit = fit_exponential_tail(t, F, {0.9, 1e-9, 100.0, 0.0});
+    ASSERT_NEAR(fit.window_lo, dt, 1e-12);
+    ASSERT_NEAR(fit.window_hi, dt * nlag, 1e-12);
+    err_mean += fit.tau_v_err / reps;
+    s1 += fit.tau_v / reps;
+    s2 += fit.tau_v * fit.tau_v / reps;
+  }
+  EXPECT_NEAR(err_mean, exact, 0.05 * exact);
+  EXPECT_NEAR(std::sqrt(s2 - s1 * s1), exact, 0.1 * exact);
+  EXPECT_NEAR(s1, tau, 4 * exact / std::sqrt(reps) + 0.01 * tau * sigma);
 }
