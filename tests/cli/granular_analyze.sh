@@ -35,18 +35,24 @@ for row_v, row_c in zip(vz, cnt):
         C = max(C, 0.5 * (row_v[ok].max() - row_v[ok].min()))
 assert abs(j["C"] - C) < 1e-12 * max(C, 1), (j["C"], C)
 assert abs(j["C_star"] - C / (0.1 * omega)) < 1e-12, j["C_star"]
-# S(k): direct sum over x_j = (j + 1/2) dx for the modes k = m / l_x <= 0.1
+# S(k): direct sum over x_j = (j + 1/2) dx. k_c and S_m are the maximum of S on a continuous
+# k in [1/(4 l_x), k_max = 0.1] (the program refines a grid of 8 points per harmonic): here a
+# dense grid of 64 per harmonic; the harmonics m / l_x are the S dataset.
 N = n[0].sum()
 nx = n.shape[1]; x = (np.arange(nx) + 0.5) * (20.0 / nx)
-best = (-1, 0)
-for m in range(1, nx // 2 + 1):
-    k = m / 20.0
-    if k > 0.1 + 1e-12 and m > 1: break
+def S_of(k):
     nh = (n * np.exp(-2j * np.pi * k * x)).sum(axis=1)
-    S = np.mean(np.abs(nh - nh.mean()) ** 2) / N
-    if S > best[0]: best = (S, k)
-assert abs(j["S_m"] - best[0]) < 1e-9 * best[0], (j["S_m"], best)
-assert abs(j["k_c"] - best[1]) < 1e-12 and abs(j["lambda_c"] - 1 / best[1]) < 1e-9
+    return np.mean(np.abs(nh - nh.mean()) ** 2) / N
+ks = np.arange(0.25 / 20.0, 0.1 + 1e-12, 1.0 / (64 * 20.0))
+Ss = np.array([S_of(k) for k in ks])
+best = (Ss.max(), ks[Ss.argmax()])
+assert abs(j["S_m"] - best[0]) < 0.01 * best[0], (j["S_m"], best)
+assert S_of(j["k_c"]) > 0.99 * best[0], (j["k_c"], S_of(j["k_c"]), best)
+assert abs(j["lambda_c"] * j["k_c"] - 1) < 1e-12
+with h5py.File(f"{d}/r/RUN.analysis.h5", "r") as a:
+    Sh, kh = a["S"][...], a["k"][...]
+for m in range(1, nx // 2 + 1):
+    assert abs(kh[m - 1] - m / 20.0) < 1e-15 and abs(Sh[m - 1] - S_of(m / 20.0)) < 1e-9 * best[0], m
 ds = xr.open_dataset(f"{d}/r/RUN.analysis.h5", engine="h5netcdf")
 assert ds["S"].dims == ("k",) and ds["hist_density"].dims == ("hist_centres",), ds
 assert ds["F_v"].dims == ("tau",) and abs(float(ds["F_v"][0]) - 1) < 1e-12

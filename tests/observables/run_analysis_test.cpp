@@ -131,6 +131,8 @@ TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
     w.commit();
   }
   const auto r = analysis::analyze_run(path);
-  EXPECT_NEAR(r.summary["k_c"].get<double>(), 2.0 / 50.0, 1e-12);
-  EXPECT_NEAR(r.summary["lambda_c"].get<double>(), 25.0, 1e-9);
+  // k_c: the maximum of S on the continuous k grid (8 points per harmonic), within a tenth of
+  // its step of the imposed mode; the integer counts' distortion moves it a little
+  EXPECT_NEAR(r.summary["k_c"].get<double>(), 2.0 / 50.0, 0.1 / (8 * 50.0));
+  EXPECT_NEAR(r.summary["lambda_c"].get<double>() * r.summary["k_c"].get<double>(), 1.0, 1e-12);
 }
