@@ -30,12 +30,15 @@ TEST(VelocityCorrelation, ExponentialSignalGivesItsCorrelationTime) {
   const auto res = vc.compute(vx, vz, cnt, occ, {0.1, 0.5, 0.05, 0.1, 3.0});
   EXPECT_EQ(res.bins_used, nb - 1);
   EXPECT_DOUBLE_EQ(res.F[0], 1.0);
-  for (int m = 1; m <= 5; ++m) EXPECT_NEAR(res.F[m], q * std::pow(rho, m), 0.02);
+  // sampling error of F(m) ~ 1 / sqrt(n_w n_bins 2) = 0.0015 (seen: < 0.001)
+  for (int m = 1; m <= 5; ++m) EXPECT_NEAR(res.F[m], q * std::pow(rho, m), 0.004) << m;
   EXPECT_NEAR(res.fit.tau_v, tau, 0.08 * tau);
   EXPECT_NEAR(res.fit.amplitude, q, 0.05);
   EXPECT_GT(res.fit.window_hi, res.fit.window_lo);
   EXPECT_NEAR(res.fit.window_lo, dt, 1e-12);  // F(dt) = 0.36 < 0.5: the window starts at lag 1
-  EXPECT_TRUE(std::isfinite(res.fit.tau_v_err));
+  // the fit's error covers the truth and is informative (its calibration: FitErrorMatches...)
+  EXPECT_NEAR(res.fit.tau_v, tau, 4 * res.fit.tau_v_err);
+  EXPECT_LT(res.fit.tau_v_err, 0.05 * tau);
 }
 
 TEST(VelocityCorrelation, ExactExponentialFit) {
