@@ -63,6 +63,7 @@ void print_sample_fits(const fitting::SampleFits& f) {
                "{:.6g}  n = {} (n_eff {:.0f})  AIC = {:.6g}\n",
                stationary::name(x.model), x.eps, x.eps_err, fitting::noise_name(x.model), x.D,
                x.D_err, x.corr_eps_D, x.log_likelihood, x.n, x.n_eff, x.aic);
+  for (const auto& [m, why] : f.failed) fmt::print("{:8s} no maximum-likelihood fit: {}\n", m, why);
   if (!f.preferred.empty()) fmt::print("preferred: {}\n", f.preferred);
 }
 

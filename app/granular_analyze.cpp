@@ -36,6 +36,8 @@ void analyze(const AnalyzeOptions& o) {
   if (!(o.a.noise_sigmas >= 0 && o.a.noise_sigmas <= 100)) throw InputError("--fit-noise-sigmas must be in [0, 100]");
   if (o.a.blocks < 1 || o.a.blocks > 1000) throw InputError("--blocks must be in [1, 1000]");
   if (o.a.hist_bins < 1 || o.a.hist_bins > 100000) throw InputError("--hist-bins must be in [1, 100000]");
+  if (!(o.a.c_window_periods >= 0 && o.a.c_window_periods <= 1e6))
+    throw InputError(fmt::format("--c-window-periods = {} must be in [0, 1e6]", o.a.c_window_periods));
   auto a = o.a;
   try {
     a.velocity_field = granular::analysis::velocity_field_from_name(o.velocity_field);
@@ -90,6 +92,9 @@ void register_granular_analyze(CLI::App& granular) {
   cmd->add_option("--blocks", o->a.blocks, "blocks for the errors of C, tau_v, k_c, S_m (5)");
   cmd->add_option("--k-max", o->a.k_max, "k_c is searched in 0 < k <= k_max (0.1; 0: every mode)");
   cmd->add_option("--hist-bins", o->a.hist_bins, "bins of the A_c histogram (40)");
+  cmd->add_option("--c-window-periods", o->a.c_window_periods,
+                  "C(t) on short-time fields of this many drive periods, the stored windows merged (5, as the "
+                  "paper's Fig. fig:FluctuatingConvection)");
   cmd->add_option("--velocity-field", o->velocity_field,
                   "which v_z(x, t) A_c reads: column_mean (default), flux or height (docs/observables.md)");
   add_common_options(cmd, o->common, false);

@@ -67,10 +67,19 @@ SampleFits fit_sample_models(const std::vector<double>& r, const std::vector<Mod
                              const std::string& origin, double n_eff) {
   SampleFits out;
   std::vector<Candidate> cand;
+  // A model whose maximum lies outside its family (no interior maximum) is recorded as such;
+  // the others are still fitted. Only when none fits is it an error.
+  std::string errors;
   for (Model m : models) {
-    out.fits.push_back(fit_samples(r, m, origin, n_eff));
-    cand.push_back({stationary::name(m), out.fits.back().aic, out.fits.back().bic});
+    try {
+      out.fits.push_back(fit_samples(r, m, origin, n_eff));
+      cand.push_back({stationary::name(m), out.fits.back().aic, out.fits.back().bic});
+    } catch (const InputError& e) {
+      out.failed[stationary::name(m)] = e.what();
+      errors += (errors.empty() ? "" : "; ") + std::string(e.what());
+    }
   }
+  if (out.fits.empty()) throw InputError(errors);
   if (out.fits.size() > 1) out.preferred = preferred(cand);
   return out;
 }
@@ -92,6 +101,7 @@ nlohmann::json to_json(const SampleFits& f) {
                                     {"bic", x.bic}};
   }
   if (!f.preferred.empty()) j["preferred"] = f.preferred;
+  for (const auto& [m, why] : f.failed) j["not_fitted"][m] = why;
   return j;
 }
 

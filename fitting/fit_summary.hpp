@@ -11,6 +11,7 @@
 //   {"cubic": {"eps", "eps_err", "eta", "eta_err", "corr_eps_eta", "log_likelihood", "n",
 //              "n_eff", "scale", "aic", "bic"}, "quintic": {...}, "preferred"}
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ nlohmann::json to_json(const AmplitudeFits& f);
 struct SampleFits {
   std::vector<SampleFit> fits;
   std::string preferred;
+  std::map<std::string, std::string> failed;  // model -> why it has no maximum-likelihood fit
 };
 // n_eff: the independent-sample count the errors assume (0: every sample independent).
 SampleFits fit_sample_models(const std::vector<double>& r, const std::vector<Model>& models,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make demo: every stage of the pipeline on small built-in scenes, ending with the report.
 #   particles: one run on the built-in default scene (narrow box, EBC, omega = 33), its analysis,
-#              a five-point sweep around the transition;
+#              an eight-point sweep across the transition at the drive that reproduces it (A = 0.2);
 #   continuum: exact P_s, a Langevin ensemble of the quintic equation, a stochastic
 #              Swift-Hohenberg run with one unstable mode;
 #   report:    the comparison page, whose path is printed last.
@@ -16,7 +16,7 @@ step "granular run: the built-in default scene (narrow box, elastic walls, omega
 "$bin" granular analyze "$out/run/RUN.h5" --json >"$out/analysis.json"
 /usr/bin/python3 -c "import json,sys; j=json.load(open('$out/analysis.json')); print('C* = %.3g, k_c = %.3g, <A_c> = %.3g' % (j['C_star'], j['k_c'], j['A_c_mean']))"
 
-step "granular sweep: narrow EBC at omega = 30 ... 38 (configs/sweeps/demo.toml)"
+step "granular sweep: narrow EBC across the transition, A = 0.2, omega = 28 ... 49 (configs/sweeps/demo.toml)"
 "$bin" granular sweep configs/sweeps/demo.toml --out "$out/sweep" --quiet >/dev/null
 
 step "continuum ps: exact stationary P_s at the paper's noise levels"

@@ -62,7 +62,13 @@ def fig_convection(d, outdir, written):
         ax.plot(w, d["drive"]["A"] * w, color="0.6", lw=4, alpha=0.6, label=r"$A\omega$")
         for i, s in enumerate(sw):
             c = f"C{i}"
-            errorbar(ax, col(s, "omega"), col(s, "C_mean"), col(s, "C_err"), s["label"], color=c)
+            errorbar(ax, col(s, "omega"), col(s, "C_mean"), col(s, "C_err"),
+                     s["label"] + r": $C$ of $\langle v_z\rangle_t$", color=c)
+            if col(s, "C_t_mean") is not None:
+                ax.errorbar(col(s, "omega"), col(s, "C_t_mean"),
+                            yerr=np.nan_to_num(col(s, "C_t_err")) if col(s, "C_t_err") is not None else None,
+                            fmt="s", mfc="none", ms=5, capsize=2, color=c,
+                            label=s["label"] + r": $\langle C(t)\rangle_t$, short-time fields")
             if s.get("omega_c") is not None:
                 ax.axvline(s["omega_c"], color=c, ls="--", lw=1)
         ax.set_xlabel(r"$\omega$")
@@ -73,8 +79,13 @@ def fig_convection(d, outdir, written):
     if sw:
         fig, ax = plt.subplots()
         for i, s in enumerate(sw):
-            errorbar(ax, col(s, "eps"), col(s, "C_star"), col(s, "C_star_err"), s["label"], color=f"C{i}")
+            errorbar(ax, col(s, "eps"), col(s, "C_star"), col(s, "C_star_err"), s["label"] + ": field",
+                     color=f"C{i}")
+            if col(s, "C_t_star") is not None:
+                ax.plot(col(s, "eps"), col(s, "C_t_star"), "s", mfc="none", ms=5, color=f"C{i}",
+                        label=s["label"] + r": $\langle C(t)\rangle_t/A\omega$")
         ax.axvline(0, color="k", lw=0.8)
+        ax.axhline(1, color="0.6", lw=2, alpha=0.6)
         ax.set_xlabel(r"$\varepsilon$")
         ax.set_ylabel(r"$C^* = \langle C\rangle_t / A\omega$")
         ax.legend()
@@ -159,13 +170,31 @@ def fig_ps(d, outdir, written):
     hists, curves = ps.get("histograms", []), ps.get("curves", [])
     if not hists and not curves:
         return
-    fig, ax = plt.subplots()
+    # Left: as measured. Right: each histogram and curve in units of its own mean |a|, so that
+    # the particles' A_c (a scale lambda below the normal form's a) compare in shape.
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
     styles = {"particles": "C0", "sh": "C1", "langevin": "C2"}
+    pcount = 0
     for h in hists:
         e, p = arr(h["edges"]), arr(h["density"])
-        ax.stairs(p, e, label=h["label"], color=styles.get(h["source"], "C3"), lw=1.5)
+        c = styles.get(h["source"], "C3")
+        if h["source"] == "particles":
+            c = ["C0", "C9", "C4", "C6", "C8"][pcount % 5]
+            pcount += 1
+        ax.stairs(p, e, label=h["label"], color=c, lw=1.5)
+        mid = 0.5 * (e[1:] + e[:-1])
+        mass = np.nansum(p * np.diff(e))
+        m = np.nansum(mid * p * np.diff(e)) / mass if mass > 0 else np.nan
+        if np.isfinite(m) and m > 0:
+            bx.stairs(p * m, e / m, color=c, lw=1.5)
     for i, c in enumerate(curves):
-        ax.plot(c["r"], c["p"], "--", lw=1, color=f"C{(i + 4) % 10}", label=c["label"])
+        r, p = arr(c["r"]), arr(c["p"])
+        ax.plot(r, p, "--", lw=1, color=f"C{(i + 4) % 10}", label=c["label"])
+        w = np.gradient(r)
+        mass = np.nansum(p * w)
+        m = np.nansum(r * p * w) / mass if mass > 0 else np.nan
+        if np.isfinite(m) and m > 0:
+            bx.plot(r / m, p * m, "--", lw=1, color=f"C{(i + 4) % 10}")
     # x range: where any histogram or curve is above 1e-3 of its peak (the tables span the
     # whole numerical support, far into the tail).
     xmax = 0.0
@@ -181,9 +210,13 @@ def fig_ps(d, outdir, written):
         ax.set_xlim(0, 1.05 * xmax)
     ax.set_xlabel(r"$|a|$")
     ax.set_ylabel(r"$P_s(|a|)$")
+    bx.set_xlim(0, 3.5)
+    bx.set_xlabel(r"$|a| / \langle |a| \rangle$")
+    bx.set_ylabel(r"$\langle |a| \rangle\, P_s$")
+    bx.set_title("each in units of its own mean", fontsize=9)
     if ps.get("theory_only"):
         ax.set_title("exact P_s at the paper's parameters (no input data)", fontsize=9)
-    ax.legend()
+    ax.legend(fontsize=6)
     save(fig, outdir, "P_s", written)
 
 

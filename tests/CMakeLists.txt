@@ -38,3 +38,5 @@ foreach(t ${cli_tests})
   add_test(NAME cli_${tn} COMMAND bash ${t} $<TARGET_FILE:leidenfrost> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_${tn} PROPERTIES LABELS fast TIMEOUT 300)
 endforeach()
+# The whole demo (about a minute on two idle cores), slower beside the rest of the suite.
+set_tests_properties(cli_demo_report PROPERTIES TIMEOUT 900)

@@ -236,6 +236,11 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
                         has_lambda ? num(f["lambda"][m], "{:.3g}") : "&ndash;",
                         f["result"].value("preferred", "") == m ? "preferred" : ""});
       }
+    for (const auto& f : d["ps"]["mle"])
+      if (f["result"].contains("not_fitted"))
+        for (const auto& [m, why] : f["result"]["not_fitted"].items())
+          rows.push_back({html_escape(f["input"].get<std::string>()), m,
+                          "no interior maximum: " + html_escape(why.get<std::string>()), "", "", "", "", "", ""});
     pg.table({"samples", "model", "&epsilon;&prime;", "&eta;&prime; or &sigma;&prime;", "log L",
               "n (n<sub>eff</sub>)", "&epsilon; of the point", "&lambda;", ""},
              rows);

@@ -260,15 +260,19 @@ void gather_sweeps(const Scene& sc, json& out) {
 void gather_structure(const Scene& sc, json& out) {
   json curves = json::array();
   static const std::vector<std::pair<std::string, std::string>> names = {
-      {"k", "S_k"}, {"k", "S"}, {"structure/k", "structure/S_k"}, {"structure/k", "structure/S"}};
+      {"k_fine", "S_fine"}, {"k", "S_k"}, {"k", "S"}, {"structure/k", "structure/S_k"}, {"structure/k", "structure/S"}};
   for (const auto& file : sc.string_list("inputs.structure")) {
     try {
       H5Reader h(file);
       bool found = false;
       for (const auto& [kn, sn] : names) {
         if (!h.exists(kn) || !h.exists(sn)) continue;
-        json c{{"label", stem(file)}, {"k", h.real(kn)}, {"S", h.real(sn)}};
-        if (auto e = try_attr(h, {"eps"})) c["label"] = fmt::format("{} (eps = {:.3g})", stem(file), *e);
+        // a run's analysis file is named by its run (the sweep point's directory)
+        std::string label = stem(file);
+        if (label.rfind("RUN", 0) == 0) label = std::filesystem::path(file).parent_path().filename().string();
+        if (auto w = try_attr(h, {"omega"})) label += fmt::format(" (omega = {:.4g})", *w);
+        json c{{"label", label}, {"k", h.real(kn)}, {"S", h.real(sn)}};
+        if (auto e = try_attr(h, {"eps"})) c["label"] = fmt::format("{} (eps = {:.3g})", label, *e);
         curves.push_back(c);
         found = true;
         break;

@@ -1,5 +1,6 @@
 #include "granular/analysis/run_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,11 +69,37 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
   j["C_star"] = ci.C / A_omega;
   j["C_star_err"] = e.error / A_omega;
   j["field_samples"] = samples;
-  // the second reading: C(t) of every short-time field, then its time average
+  // The second reading: C(t) of short-time fields of opt.c_window_periods drive periods
+  // (the paper's Fig. fig:FluctuatingConvection: "each averaged over 5 oscillation periods"),
+  // made exactly from the stored windows (count-weighted means of consecutive windows), so
+  // that the windows themselves can stay as short as F_v needs; then its time average.
   const auto ws = in.shape("/fields/window_vz");
-  r.t_windows = in.real("/fields/window_t");
-  r.C_t = convection_series(in.real("/fields/window_vz"), in.real("/fields/window_count"),
-                            in.real("/fields/window_samples"), ws.at(1), ws.at(2), opt.min_occupancy);
+  const std::size_t nw = ws.at(0), wper = ws.at(1) * ws.at(2);
+  const double stored = attr_or(in, "/fields", "window_periods", 1.0);
+  const auto group = static_cast<std::size_t>(std::max(1.0, std::round(opt.c_window_periods / stored)));
+  const auto wt = in.real("/fields/window_t"), wvz = in.real("/fields/window_vz"),
+             wcnt = in.real("/fields/window_count"), wsmp = in.real("/fields/window_samples");
+  std::vector<double> gvz, gcnt, gsmp;
+  r.t_windows.clear();
+  for (std::size_t w0 = 0; w0 + group <= nw; w0 += group) {
+    std::vector<double> vz(wper, 0.0), cnt(wper, 0.0);
+    double smp = 0, t = 0;
+    for (std::size_t w = w0; w < w0 + group; ++w) {
+      smp += wsmp[w];
+      t += wt[w] / static_cast<double>(group);
+      for (std::size_t i = 0; i < wper; ++i) {
+        vz[i] += wvz[w * wper + i] * wcnt[w * wper + i];
+        cnt[i] += wcnt[w * wper + i];
+      }
+    }
+    for (std::size_t i = 0; i < wper; ++i) vz[i] = cnt[i] > 0 ? vz[i] / cnt[i] : 0.0;
+    gvz.insert(gvz.end(), vz.begin(), vz.end());
+    gcnt.insert(gcnt.end(), cnt.begin(), cnt.end());
+    gsmp.push_back(smp);
+    r.t_windows.push_back(t);
+  }
+  r.C_t = convection_series(gvz, gcnt, gsmp, ws.at(1), ws.at(2), opt.min_occupancy);
+  j["C_t_window_periods"] = static_cast<double>(group) * stored;
   const auto ct = finite_mean(r.C_t);
   j["C_t_mean"] = ct.mean;
   j["C_t_err"] = ct.error;
@@ -296,7 +323,9 @@ void write_analysis(const AnalysisResult& r, const std::filesystem::path& out) {
     else if (v.is_null()) w.attr("/", k, kNaN);
   }
   w.scale("k", r.sk.k, "1/d", "wave number k = 1/lambda = m / l_x");
-  w.dataset("S", r.sk.S, {"k"}, "1", "static structure factor S(k) of the column counts");
+  w.dataset("S", r.sk.S, {"k"}, "1", "static structure factor S(k) of the column counts at the harmonics m / l_x");
+  w.scale("k_fine", r.sk.k_fine, "1/d", "continuous wave number k = 1/lambda (fine grid)");
+  w.dataset("S_fine", r.sk.S_fine, {"k_fine"}, "1", "static structure factor S(k) on a continuous k (k_c, S_m from it)");
   w.scale("tau", r.fv.tau, "sqrt(d/g)", "lag between short-time windows");
   w.dataset("F_v", r.fv.F, {"tau"}, "1", "velocity self-correlation F_v(tau), F_v(0) = 1");
   w.attr("/F_v", "fit_window_lo", r.fv.fit.window_lo);

@@ -31,6 +31,7 @@ struct AnalysisOptions {
   int hist_bins = 40;          // histogram of A_c(t)
   double k_max = 0.1;          // k_c searched in 0 < k <= k_max (0: all modes)
   VelocityField velocity_field = VelocityField::ColumnMean;  // which v_z(x, t) A_c reads
+  double c_window_periods = 5.0;  // C(t) on short-time fields of this many drive periods
 };
 
 struct AnalysisResult {

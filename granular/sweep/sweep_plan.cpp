@@ -38,6 +38,9 @@ SceneSchema build() {
          "tau_v fit window ends where F_v falls below this many noise rms (of its upper half of lags)");
   s.real("analysis.k_max", 0.1, 0.0, 1e3, "1/d", "k_c is searched in 0 < k <= k_max (0: every mode)");
   s.integer("analysis.hist_bins", 40, 1, 100000, "bins of the A_c histogram");
+  s.real("analysis.c_window_periods", 5.0, 0.0, 1e6, "periods",
+         "C(t) is taken on short-time fields of this many drive periods (the stored windows merged; the paper's "
+         "Fig. fig:FluctuatingConvection: 5)");
   s.choice("analysis.velocity_field", "column_mean", {"column_mean", "flux", "height"},
            "which v_z(x, t) A_c reads: column means, column flux n v_z / (N/N_x), or the short-time field at "
            "the height of C (docs/observables.md)");
@@ -104,6 +107,7 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   p.analysis.k_max = s.real("analysis.k_max");
   p.analysis.hist_bins = static_cast<int>(s.integer("analysis.hist_bins"));
   p.analysis.velocity_field = analysis::velocity_field_from_name(s.str("analysis.velocity_field"));
+  p.analysis.c_window_periods = s.real("analysis.c_window_periods");
   if (!(p.analysis.fit_lo < p.analysis.fit_hi))
     throw InputError(fmt::format("{}: analysis.fit_lo must be below analysis.fit_hi", file.string()));
   // validate the base scene with the sets once (names the bad key early)
