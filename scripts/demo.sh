@@ -2,8 +2,8 @@
 # make demo: every stage of the pipeline on small built-in scenes, ending with the report.
 #   particles: one run on the built-in default scene (narrow box, EBC, omega = 33), its analysis,
 #              an eight-point sweep across the transition at the drive that reproduces it (A = 0.2);
-#   continuum: exact P_s, a Langevin ensemble of the quintic equation, a stochastic
-#              Swift-Hohenberg run with one unstable mode;
+#   continuum: exact P_s, a Langevin ensemble of the quintic equation, stochastic
+#              Swift-Hohenberg runs with one unstable mode and in the particles' box (L = 50);
 #   report:    the comparison page, whose path is printed last.
 set -euo pipefail
 bin=${1:-build/bin/leidenfrost}
@@ -29,6 +29,9 @@ step "continuum amplitude: 2000 realisations of the quintic equation (split sche
 
 step "continuum sh: stochastic Swift-Hohenberg, one unstable mode (configs/continuum/sh_single_mode.toml)"
 "$bin" continuum sh configs/continuum/sh_single_mode.toml --out "$out/sh.h5" --quiet
+
+step "continuum sh: the particles' geometry, L = l_x = 50, k_c = 2 pi / 50 (configs/continuum/sh_particle_box.toml)"
+"$bin" continuum sh configs/continuum/sh_particle_box.toml --out "$out/sh_box.h5" --quiet
 
 step "compare: the report (configs/reports/demo.toml)"
 "$bin" compare configs/reports/demo.toml --out "$out/report"
