@@ -174,12 +174,19 @@ SampleFit fit_samples(const std::vector<double>& raw, Model model, const std::st
   }
   gsl_integration_workspace_free(ws);
   gsl_set_error_handler(old);
-  if (!nw.converged)
+  if (!nw.converged) {
+    // eps' pinned at -1 after every rescaling: the likelihood climbs towards the family's
+    // edge (eps, D -> infinity with eps / D fixed, the Rayleigh density r exp(eps r^2 / D)):
+    // the samples' tail is heavier than any P_s of this model allows
+    const std::string why = nw.eps <= -1 + 1e-9
+                                ? "the samples' tail is heavier than any P_s of this model allows (the likelihood "
+                                  "climbs towards the Rayleigh edge of the family, eps and D without bound)"
+                                : "the maximum may lie outside eps in [-1, 1], D in [1e-8, 1] there";
     throw InputError(fmt::format(
         "{}: the {} maximum-likelihood fit did not converge after {} Newton steps (last eps = "
-        "{:.6g}, D = {:.6g} on the samples divided by {:.6g}); the maximum may lie outside eps in [-1, 1], "
-        "D in [1e-8, 1] there",
-        origin, stationary::name(model), nw.it, nw.eps, nw.D, scale));
+        "{:.6g}, D = {:.6g} on the samples divided by {:.6g}): {}",
+        origin, stationary::name(model), nw.it, nw.eps, nw.D, scale, why));
+  }
   const double eps = nw.eps, D = nw.D, ll = nw.ll;
   const int it = nw.it;
   const Moments& mo = nw.mo;
