@@ -30,6 +30,7 @@ lf_test_suite(langevin langevin lf_langevin)
 lf_test_suite(granular granular lf_granular)
 lf_test_suite(fitting fitting lf_fitting)
 lf_test_suite(observables observables lf_granular)
+lf_test_suite(contract contract lf_granular lf_fitting)
 
 # Command-line tests: the program itself, its exit codes and its files.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
