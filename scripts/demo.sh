@@ -27,6 +27,18 @@ step "continuum amplitude: 2000 realisations of the quintic equation (split sche
 "$bin" continuum amplitude --model quintic --eps 0.02 --sigma 8e-4 --scheme split --dt 0.05 \
   --time 2000 --realisations 2000 --seed 1 --out "$out/amplitude.h5" --quiet
 
+step "fit --samples: the particles' A_c(t) at omega = 46, and a Langevin ensemble at the same parameters"
+# The MLE's (eps', sigma') belong to the raw A_c; the Langevin ensemble runs them in units of
+# the fit's own scale s (eps' / s^4, sigma' / s^6, the family being closed under r = s r'),
+# and the report compares the shapes in units of each one's mean.
+"$bin" fit --samples "$out/sweep/ebc_w46.0000_s0/RUN.analysis.h5:A_c" --model quintic --json >"$out/particles_mle.json"
+read -r peps psigma < <(/usr/bin/python3 -c "
+import json; q = json.load(open('$out/particles_mle.json'))['quintic']; s = q['scale']
+print(f\"{q['eps'] / s**4:.6g} {q['sigma'] / s**6:.6g}\")")
+echo "particles at omega = 46 (quintic MLE, in units of its scale): eps = $peps, sigma = $psigma"
+"$bin" continuum amplitude --model quintic --eps "$peps" --sigma "$psigma" --scheme split --dt 0.05 \
+  --time 4000 --realisations 2000 --seed 1 --out "$out/amplitude_particles.h5" --quiet
+
 step "continuum sh: stochastic Swift-Hohenberg, one unstable mode (configs/continuum/sh_single_mode.toml)"
 "$bin" continuum sh configs/continuum/sh_single_mode.toml --out "$out/sh.h5" --quiet
 
