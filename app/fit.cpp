@@ -77,6 +77,8 @@ void run_fit(const FitCli& o) {
     const bool given_wc = !std::isnan(o.omega_c);
     if (given_wc && o.free_omega_c)
       throw InputError("--omega-c and --free-omega-c exclude each other");
+    if (o.independent || o.skip || o.thin != 1)
+      throw InputError("--independent, --skip and --thin apply to --samples, not --data");
     if (given_wc && !(o.omega_c > 0))
       throw InputError(fmt::format("--omega-c = {} must be > 0", o.omega_c));
     if (o.bootstrap < 0 || o.bootstrap > 100000)
