@@ -30,11 +30,13 @@ lf_test_suite(langevin langevin lf_langevin)
 lf_test_suite(granular granular lf_granular)
 lf_test_suite(fitting fitting lf_fitting)
 lf_test_suite(observables observables lf_granular)
+lf_test_suite(configs configs lf_granular lf_fitting lf_sh lf_langevin)
 
 # Command-line tests: the program itself, its exit codes and its files.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${cli_tests})
   get_filename_component(tn ${t} NAME_WE)
   add_test(NAME cli_${tn} COMMAND bash ${t} $<TARGET_FILE:leidenfrost> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cli_${tn} PROPERTIES LABELS fast TIMEOUT 300)
+  # exit 77: a check that cannot run here (no mpirun, no AVX2) is reported as skipped
+  set_tests_properties(cli_${tn} PROPERTIES LABELS fast TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()

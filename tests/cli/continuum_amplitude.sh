@@ -43,12 +43,16 @@ grep -q '"realisations": 500' "$T/c.json" || fail "flag did not override the sce
 
 # 4. Bad input: exit 2, no file left behind.
 set +e
-"$LF" continuum amplitude --model cubic --eps 0.1 --eta -1 --dt 0.1 --time 10 --out "$T/bad.h5" --quiet 2>/dev/null
+# the message names what is wrong (grep -E pattern), not only the exit status
+"$LF" continuum amplitude --model cubic --eps 0.1 --eta -1 --dt 0.1 --time 10 --out "$T/bad.h5" --quiet 2>"$T/err"
 [ $? -eq 2 ] || fail "negative eta should exit 2"
-"$LF" continuum amplitude --model cubic --eps 0.1 --eta 1e-3 --scheme rk9 --out "$T/bad.h5" --quiet 2>/dev/null
+grep -qiE "eta" "$T/err" || fail "negative eta: message '$(cat "$T/err")' does not name eta"
+"$LF" continuum amplitude --model cubic --eps 0.1 --eta 1e-3 --scheme rk9 --out "$T/bad.h5" --quiet 2>"$T/err"
 [ $? -eq 2 ] || fail "unknown scheme should exit 2"
-"$LF" continuum amplitude --model cubic --eps 0.1 --sigma 1e-3 --out "$T/bad.h5" --quiet 2>/dev/null
+grep -qE "scheme" "$T/err" && grep -qE "rk9" "$T/err" || fail "unknown scheme: message '$(cat "$T/err")'"
+"$LF" continuum amplitude --model cubic --eps 0.1 --sigma 1e-3 --out "$T/bad.h5" --quiet 2>"$T/err"
 [ $? -eq 2 ] || fail "--sigma with cubic should exit 2"
+grep -qE "sigma" "$T/err" || fail "--sigma with cubic: message '$(cat "$T/err")' does not name sigma"
 ls "$T"/bad.h5* >/dev/null 2>&1 && fail "bad input left a file"
 
 # 5. Divergence: quintic Euler-Maruyama at a huge dt exits 1 and says so in the JSON.

@@ -70,6 +70,14 @@ $PY -c "import json,sys; j=json.load(open('$T/one.json')); assert 'cubic' in j a
 "$LF" fit --model quintic --data "$T/sweep.csv" --omega-c 33.4 --boundary ebc --out "$T/f.json" > /dev/null \
   || fail "given omega_c"
 test -s "$T/f.json" || fail "--out file"
+# the given omega_c is used: another one moves sigma (eps = (omega - omega_c) / omega_c)
+"$LF" fit --model quintic --data "$T/sweep.csv" --omega-c 32.0 --boundary ebc --out "$T/f2.json" > /dev/null \
+  || fail "given omega_c (2)"
+$PY - "$T/f.json" "$T/f2.json" <<'PYEOF' || fail "--omega-c has no effect on the fit"
+import json, sys
+a, b = (json.load(open(p))["quintic"] for p in sys.argv[1:3])
+assert abs(a["sigma"] - b["sigma"]) > 3 * max(a["sigma_err"], b["sigma_err"]), (a["sigma"], b["sigma"])
+PYEOF
 
 # 2b. HDF5 sweep summaries, one boundary selected (noiseless data: sigma exact).
 for f in summary_vlen summary_fixed; do

@@ -97,21 +97,20 @@ damaged "event_partner:v[kind == 0] = len(v) + 7" \
 
 # 4. SIGINT: exit 1 with a checkpoint, resume, identical to an uninterrupted run
 BIG=(--quiet --set run.checkpoint_every=5.0)  # the full narrow scene: 3000 spheres
+# The signal goes as soon as the first checkpoint (t = 5) is on disk, long before t = 40:
+# a run that ends first is a failure, not a pass.
 "$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sig" &
 pid=$!
-sleep 1.0
+for _ in $(seq 600); do [[ -e "$W/sig/RUN.h5" ]] && break; sleep 0.05; done
 kill -INT $pid 2>/dev/null || true
 set +e
 wait $pid; rc=$?
 set -e
-if [[ $rc -eq 0 ]]; then
-  echo "note: the run finished before SIGINT; interrupt not exercised" >&2
-else
-  [[ $rc -eq 1 ]] || fail "SIGINT: exit $rc, expected 1"
-  $PY -c "import h5py,sys; f=h5py.File('$W/sig/RUN.h5','r'); assert f.attrs['complete']==0; assert 0 < f.attrs['t'] < 40" \
-    || fail "no checkpoint after SIGINT"
-  "$LF" granular run --resume "$W/sig/RUN.h5" --quiet
-fi
+[[ $rc -ne 0 ]] || fail "the run reached t = 40 before SIGINT: the interrupt was not exercised"
+[[ $rc -eq 1 ]] || fail "SIGINT: exit $rc, expected 1"
+$PY -c "import h5py,sys; f=h5py.File('$W/sig/RUN.h5','r'); assert f.attrs['complete']==0; assert 0 < f.attrs['t'] < 40" \
+  || fail "no checkpoint after SIGINT"
+"$LF" granular run --resume "$W/sig/RUN.h5" --quiet
 "$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sigwhole"
 compare "$W/sigwhole/RUN.h5" "$W/sig/RUN.h5" || fail "run resumed after SIGINT differs"
 # the checkpoint names the long output series instead of holding a second copy

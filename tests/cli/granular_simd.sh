@@ -3,7 +3,8 @@
 # plain loops (LF_PAIR_SCAN=scalar; LF_PAIR_SCAN=avx2: AVX2 test, plain gather) give the
 # same trajectory bit for bit: same event counts and the same final state, on the vibrated
 # bed with walls, with a periodic x boundary, and on the periodic gas (minimum image in x,
-# y, z). Skipped where the CPU has no AVX2 (then every run takes the plain loop). The same
+# y, z). Skipped (exit 77, ctest SKIP) where the CPU has no AVX2 (then every run takes the
+# plain loop). The same
 # for the early loads of large data (candidates gathered at an event's start, the next
 # events' records requested ahead: LF_PREGATHER=on/off).
 # usage: bash granular_simd.sh PATH/TO/leidenfrost SOURCE_DIR
@@ -14,7 +15,7 @@ PY=/usr/bin/python3
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
-grep -qw avx2 /proc/cpuinfo || { echo "no AVX2 on this CPU: nothing to compare"; exit 0; }
+grep -qw avx2 /proc/cpuinfo || { echo "no AVX2 on this CPU: nothing to compare: skipped"; exit 77; }
 
 run_pair() {  # name scene duration [--set ...]
   local name=$1 scene=$2 dur=$3

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # granular sweep under MPI with 2 ranks: each rank runs one of the two points of the tiny
 # sweep, rank 0 writes the summary, and the result is the one of a single-process sweep
-# (per-point seeds: nothing depends on the number of ranks). Skipped without mpirun.
+# (per-point seeds: nothing depends on the number of ranks). Skipped (exit 77, ctest SKIP)
+# without mpirun.
 set -eu
 bin=$1
 src=$2
-command -v mpirun >/dev/null || { echo "mpirun not found: skipped"; exit 0; }
+command -v mpirun >/dev/null || { echo "mpirun not found: skipped"; exit 77; }
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 flags="--oversubscribe"

@@ -1,11 +1,13 @@
 // Recovery of known eta, sigma and omega_c from synthetic <A_c>(omega) made from the exact
 // modes with 2% noise: each estimate within 3 standard errors and 5% of the truth, and the
 // information criteria prefer the model the data came from.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
+#include "common/rng.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/selection.hpp"
 #include "synthetic.hpp"
@@ -102,14 +104,32 @@ TEST(LeastSquares, JacobianErrorMatchesScatterOverRepeats) {
 }
 
 TEST(LeastSquares, UnweightedErrorsScaleWithScatter) {
-  auto d = synthetic_sweep(Model::Quintic, 8e-4, 33.4, 0.02, 7);
-  d.A_err.clear();
+  // Homoscedastic data (one absolute noise sigma for every point): the unweighted fit must
+  // estimate sigma from the scatter, so that its errors agree with those of the weighted
+  // fit given the true sigma. 201 points: the scatter's estimate of sigma is then good to
+  // about 5% (sqrt(1 / 2 dof)), well inside the 15% allowed.
+  const double D = 8e-4, omega_c = 33.4;
+  auto d = synthetic_sweep(Model::Quintic, D, omega_c, 0.0, 7, 30.0, 38.0, 201);
+  double a_max = 0;
+  for (double a : d.A) a_max = std::max(a_max, a);
+  const double sigma = 0.02 * a_max;
+  Rng rng(17, 0);
+  for (std::size_t i = 0; i < d.A.size(); ++i) {
+    d.A[i] += sigma * rng.normal();
+    d.A_err[i] = sigma;
+  }
   FitOptions o;
   o.free_omega_c = true;
+  const auto weighted = fit_mode(d, Model::Quintic, o);
+  d.A_err.clear();
   const auto f = fit_mode(d, Model::Quintic, o);
+  EXPECT_TRUE(weighted.weighted);
   EXPECT_FALSE(f.weighted);
-  EXPECT_LT(std::abs(f.D - 8e-4), 3 * f.D_err);
-  EXPECT_GT(f.D_err, 0);
+  EXPECT_NEAR(f.D, weighted.D, 1e-4 * D);  // equal weights: the same minimum
+  EXPECT_NEAR(f.D_err / weighted.D_err, 1.0, 0.15) << f.D_err << " vs " << weighted.D_err;
+  EXPECT_NEAR(f.omega_c_err / weighted.omega_c_err, 1.0, 0.15)
+      << f.omega_c_err << " vs " << weighted.omega_c_err;
+  EXPECT_LT(std::abs(f.D - D), 3 * f.D_err);
 }
 
 TEST(LeastSquares, ModelGradientMatchesFiniteDifferences) {
