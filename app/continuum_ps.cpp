@@ -9,6 +9,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/provenance.hpp"
+#include "common/text_file.hpp"
 #include "continuum/stationary/stationary.hpp"
 
 namespace lf::app {
@@ -43,17 +44,11 @@ void run_ps(const PsOptions& o) {
   if (!o.table.empty()) {
     std::vector<double> r, p;
     P.table(o.points, r, p);
-    const std::string partial = o.table + ".partial";
-    {
-      std::ofstream out(partial);
-      if (!out) throw InputError(fmt::format("cannot write table '{}'", o.table));
-      out << fmt::format("# exact stationary density P_s(|a|), {} model, eps = {}, {} = {}\n", o.model,
-                         o.eps, cubic ? "eta" : "sigma", D);
-      out << "r,P_s\n";
-      for (std::size_t i = 0; i < r.size(); ++i) out << fmt::format("{:.17g},{:.17g}\n", r[i], p[i]);
-      if (!out) throw RunError(fmt::format("writing '{}' failed", partial));
-    }
-    std::rename(partial.c_str(), o.table.c_str());
+    std::string out = fmt::format("# exact stationary density P_s(|a|), {} model, eps = {}, {} = {}\n",
+                                  o.model, o.eps, cubic ? "eta" : "sigma", D);
+    out += "r,P_s\n";
+    for (std::size_t i = 0; i < r.size(); ++i) out += fmt::format("{:.17g},{:.17g}\n", r[i], p[i]);
+    write_text_atomic(o.table, out);
     spdlog::info("wrote {} ({} points)", o.table, o.points);
   }
   if (!o.out.empty()) {

@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "common/error.hpp"
+#include "common/text_file.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/samples.hpp"
 
@@ -28,16 +29,7 @@ struct FitCli {
   std::uint64_t seed = 1;
 };
 
-void write_json_file(const std::string& path, const nlohmann::json& j) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream f(partial);
-    if (!f) throw InputError("cannot write '" + path + "'");
-    f << j.dump(2) << "\n";
-    if (!f) throw RunError("writing '" + partial + "' failed");
-  }
-  std::filesystem::rename(partial, path);
-}
+void write_json_file(const std::string& path, const nlohmann::json& j) { write_text_atomic(path, j.dump(2) + "\n"); }
 
 void print_amplitude_fits(const fitting::AmplitudeFits& f) {
   for (const auto& x : f.fits) {

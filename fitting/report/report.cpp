@@ -12,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "common/provenance.hpp"
+#include "common/text_file.hpp"
 #include "fitting/report/html.hpp"
 #include "fitting/report/report_data.hpp"
 
@@ -34,16 +35,7 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-void write_atomic(const fs::path& p, const std::string& text) {
-  const fs::path partial = p.string() + ".partial";
-  {
-    std::ofstream f(partial, std::ios::binary);
-    if (!f) throw RunError("cannot write '" + partial.string() + "'");
-    f << text;
-    if (!f) throw RunError("writing '" + partial.string() + "' failed");
-  }
-  fs::rename(partial, p);
-}
+void write_atomic(const fs::path& p, const std::string& text) { write_text_atomic(p, text); }
 
 int run_shell(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());

@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/provenance.hpp"
+#include "common/text_file.hpp"
 
 namespace lf::granular::sweep {
 
@@ -31,15 +32,7 @@ std::string cell(const nlohmann::json& r, const std::string& k) {
   return std::isfinite(v) ? fmt::format("{:.10g}", v) : "nan";
 }
 std::int64_t code(const std::string& b) { return b == "pbc" ? 0 : b == "ebc" ? 1 : b == "dbc" ? 2 : -1; }
-void write_file(const std::filesystem::path& p, const std::string& text) {
-  const auto partial = p.string() + ".partial";
-  {
-    std::ofstream o(partial);
-    o << text;
-    if (!o) throw RunError(fmt::format("cannot write '{}'", partial));
-  }
-  std::filesystem::rename(partial, p);
-}
+void write_file(const std::filesystem::path& p, const std::string& text) { write_text_atomic(p, text); }
 }  // namespace
 
 nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const std::filesystem::path& out) {

@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/interrupt.hpp"
+#include "common/text_file.hpp"
 #include "granular/analysis/run_analysis.hpp"
 #include "granular/runner.hpp"
 #include "granular/sweep/summary.hpp"
@@ -52,15 +53,7 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(ss.str());
 }
 
-void write_json_atomic(const fs::path& p, const nlohmann::json& j) {
-  const auto partial = p.string() + ".partial";
-  {
-    std::ofstream o(partial);
-    o << j.dump(2) << "\n";
-    if (!o) throw RunError(fmt::format("cannot write '{}'", partial));
-  }
-  fs::rename(partial, p);
-}
+void write_json_atomic(const fs::path& p, const nlohmann::json& j) { write_text_atomic(p, j.dump(2) + "\n"); }
 
 }  // namespace
 
