@@ -19,8 +19,8 @@ cd "$ROOT"
 
 # name | files searched | line as it is (fixed string) | the line mutated | test program
 MUTATIONS=(
-  "tc-partner|granular|  if (j >= 0 \&\& te - ev[j].last_collision < t_c) return 1.0;|  (void)j;|test_granular"
-  "unweighted|fitting|      for (auto\& c : row) c *= s2;|      for (auto\& c : row) (void)c;|test_fitting"
+  "tc-partner|granular|  if (j >= 0 && te - ev[j].last_collision < t_c) return 1.0;|  (void)j;|test_granular"
+  "unweighted|fitting|      for (auto& c : row) c *= s2;|      for (auto& c : row) (void)c;|test_fitting"
 )
 
 saved=""   # file currently mutated, restored by the trap
@@ -34,9 +34,7 @@ trap 'restore; exit 130' INT TERM
 missed=0
 for m in "${MUTATIONS[@]}"; do
   IFS='|' read -r name dir line mutated program <<< "$m"
-  line=${line//\\&/&}
-  mutated=${mutated//\\&/&}
-  file=$(grep -rlF -- "$line" "$dir" --include='*.cpp' | head -1)
+  file=$(grep -rlF --include='*.cpp' -- "$line" "$dir" | head -1)
   if [[ -z "$file" ]]; then
     echo "$name: the line to mutate is not in $dir/ any more; update this script" >&2
     missed=1
