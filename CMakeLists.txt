@@ -59,7 +59,8 @@ endif()
 configure_file(common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/version.hpp @ONLY)
 
 # lf_library(NAME DIR [DEPS ...]): every .cpp under DIR (recursively) is one library,
-# so a new observer, scheme or boundary is one new file and nothing else.
+# so a new observer or scheme is one new file and nothing else, and a new boundary one new
+# file (granular/boundaries/) plus its line in the registry (granular/boundary.cpp).
 function(lf_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)  # a module with headers only (or not started yet)

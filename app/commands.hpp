@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/scene.hpp"
+#include "granular/engine_tuning.hpp"
 
 namespace lf::app {
 
@@ -31,8 +32,9 @@ void add_common_options(CLI::App* cmd, CommonOptions& o, bool scene = true);
 // Print a JSON summary on stdout (one object, pretty, newline-terminated).
 void emit_json(const nlohmann::json& j);
 
-// A subcommand whose capability is not built yet: says so and exits 2.
-CLI::App* add_not_built(CLI::App& parent, const std::string& name, const std::string& what);
+// The engine's tuning from LF_PREGATHER and LF_PAIR_SCAN (app/engine_tuning.cpp): the only
+// place the environment reaches the engine. Throws InputError for a value it does not know.
+granular::EngineTuning engine_tuning_from_environment();
 
 void register_granular_run(CLI::App& granular);
 void register_granular_sweep(CLI::App& granular);

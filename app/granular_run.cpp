@@ -33,6 +33,7 @@ struct GranularRunOptions {
 
 void run(const GranularRunOptions& o) {
   granular::RunOptions ro;
+  ro.tuning = engine_tuning_from_environment();
   ro.quiet = o.common.quiet;
   ro.check = o.check;
   ro.duration = o.duration;

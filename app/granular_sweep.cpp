@@ -48,6 +48,7 @@ void sweep(const SweepCliOptions& o) {
     return;
   }
   granular::sweep::SweepOptions so;
+  so.tuning = engine_tuning_from_environment();
   so.workers = o.workers;
   so.quiet = o.common.quiet;
 #ifdef LF_HAVE_MPI

@@ -33,15 +33,6 @@ void add_common_options(CLI::App* cmd, CommonOptions& o, bool scene) {
 
 void emit_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
-CLI::App* add_not_built(CLI::App& parent, const std::string& name, const std::string& what) {
-  auto* cmd = parent.add_subcommand(name, what + " [not built yet]");
-  cmd->allow_extras();
-  cmd->callback([name, &parent] {
-    throw InputError("'" + parent.get_name() + " " + name + "' is not built yet in this version");
-  });
-  return cmd;
-}
-
 }  // namespace lf::app
 
 int main(int argc, char** argv) {

@@ -14,19 +14,21 @@ constexpr double kOverlapTol = 1e-9;  // d
 
 void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
   const double xi = s.x_at(i, at), yi = s.y_at(i, at), zi = s.z_at(i, at);
-  if (box.x_boundary != XBoundary::Periodic &&
-      (xi < 0.5 - kOverlapTol || xi > box.lx - 0.5 + kOverlapTol))
-    throw RunError(fmt::format("check: sphere {} through an x wall at t = {:.17g} (x = {:.17g})", i, at, xi));
-  if (!box.y_periodic && (yi < 0.5 - kOverlapTol || yi > box.ly - 0.5 + kOverlapTol))
-    throw RunError(fmt::format("check: sphere {} through a y wall at t = {:.17g} (y = {:.17g})", i, at, yi));
-  if (box.has_floor()) {
-    const double zf = drive->z(at);
+  const double pos[3] = {xi, yi, zi};
+  for (int w = 0; w < cfg.n_wall_axes; ++w) {
+    const int d = cfg.wall_axes[w];
+    if (!cfg.boundary[d]->contains(pos[d], kOverlapTol))
+      throw RunError(fmt::format("check: sphere {} outside the {} boundary ({}) at t = {:.17g} "
+                                 "({} = {:.17g})",
+                                 i, "xyz"[d], cfg.boundary[d]->kind(), at, "xyz"[d], pos[d]));
+  }
+  if (cfg.box.has_floor()) {
+    const double zf = cfg.drive->z(at);
     if (zi - 0.5 - zf < -kOverlapTol)
       throw RunError(fmt::format("check: sphere {} below the floor at t = {:.17g} (z = {:.17g}, "
                                  "z_f = {:.17g})", i, at, zi, zf));
   }
   // its cell must hold it (logical membership vs position; 1e-9 slack for the faces)
-  const double pos[3] = {xi, yi, zi};
   const auto ci = grid.coords(s.p[i].cell);
   for (int d = 0; d < 3; ++d) {
     const int c = ci[d];
@@ -51,9 +53,8 @@ void Simulation::Impl::check_sphere(std::int32_t i, double at) const {
         for (std::int32_t j = grid.head[grid.cell_id(cc[0], cc[1], cc[2])].first; j >= 0; j = grid.next()[j]) {
           if (j == i) continue;
           double r[3] = {xi - s.x_at(j, at), yi - s.y_at(j, at), zi - s.z_at(j, at)};
-          const double L[3] = {grid.length[0], grid.length[1], box.lz};
           for (int d = 0; d < 3; ++d)
-            if (grid.periodic[d]) r[d] -= L[d] * std::round(r[d] / L[d]);
+            if (cfg.wrap[d].periodic) r[d] -= cfg.wrap[d].length * std::round(r[d] / cfg.wrap[d].length);
           const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
           if (dist < 1.0 - kOverlapTol)
             throw RunError(fmt::format("check: spheres {} and {} overlap by {:.3g} d at t = {:.17g}",
@@ -72,7 +73,7 @@ void Simulation::Impl::check_all(double at) const {
   for (std::size_t k = 0; k < s.size(); ++k) {
     const double vz = s.vz_at(k, at);
     ke += 0.5 * (s.p[k].vx * s.p[k].vx + s.p[k].vy * s.p[k].vy + vz * vz);
-    pe += g * s.z_at(k, at);
+    pe += cfg.g * s.z_at(k, at);
   }
   const double residual = ke + pe - (e_initial + floor_work - dissipated);
   const double scale = std::abs(ke) + std::abs(pe) + std::abs(e_initial) + std::abs(floor_work) +

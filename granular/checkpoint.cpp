@@ -99,14 +99,16 @@ void Simulation::save_checkpoint(H5Writer& out, const std::string& group) const 
   out.dataset(group + "/grid", geo, {group + "/grid_value"}, "", "per dim: cells, lower edge, edge, length");
 }
 
-Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string& group)
-    : impl_(std::make_unique<Impl>(scene)) {
+Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string& group,
+                       const EngineTuning& tuning)
+    : impl_(std::make_unique<Impl>(scene, tuning)) {
   Impl& m = *impl_;
   m.configure();
   const auto ints = in.integer(group + "/scalars_int");
   const auto reals = in.real(group + "/scalars_real");
   const auto geo = in.real(group + "/grid");
-  if (ints.size() != 9 + kEventKinds || reals.size() != 6 || geo.size() != 12)
+  const std::size_t kinds_stored = ints.size() - 9;  // 7 before the lid's wall_z events
+  if (ints.size() < 9 + 7 || kinds_stored > kEventKinds || reals.size() != 6 || geo.size() != 12)
     throw InputError(fmt::format("{}: {} is not a granular checkpoint", in.path().string(), group));
   const auto n = static_cast<std::size_t>(ints[7]);
   if (n != m.s.size())
@@ -185,7 +187,7 @@ Simulation::Simulation(const Scene& scene, const H5Reader& in, const std::string
   m.rng.set_state(rs);
   m.seed = as_u64(ints[6]);
   m.counts.invalid = as_u64(ints[8]);
-  for (int k = 0; k < kEventKinds; ++k) m.counts.by_kind[k] = as_u64(ints[9 + k]);
+  for (std::size_t k = 0; k < kinds_stored; ++k) m.counts.by_kind[k] = as_u64(ints[9 + k]);
   m.resumed = true;
   m.t_end_info = scene.real("run.duration");
   if (scene.boolean("run.check")) set_checking(true, scene.real("run.check_interval"));

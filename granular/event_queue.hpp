@@ -78,7 +78,7 @@ class EventQueue {
   void update(std::int32_t k, double t) {
     QueueNode& nd = nodes_[k];
     const double b = bucket(t);
-    if (nd.loc >= 0) {
+    if (nd.where >= 0) {
       nd.t = t;
       if (b <= cur_) {  // stays in the current bucket (then the heap is not empty)
         heap_.update(k);
@@ -122,14 +122,14 @@ class EventQueue {
   void link(std::int32_t k, std::int32_t s) {
     QueueNode& nd = nodes_[k];
     const std::int32_t h = head_[s];
-    nd.prev = -1, nd.next = h, nd.loc = -s - 1;
+    nd.prev = -1, nd.next = h, nd.where = -s - 1;
     if (h >= 0) nodes_[h].prev = k;
     head_[s] = k;
     ring_count_ += s < ring_;
   }
   void unlink(std::int32_t k) {
     const QueueNode& nd = nodes_[k];
-    const std::int32_t s = -nd.loc - 1;
+    const std::int32_t s = -nd.where - 1;
     if (nd.prev >= 0)
       nodes_[nd.prev].next = nd.next;
     else

@@ -10,17 +10,18 @@ namespace lf::granular {
 enum class EventKind : std::uint8_t {
   Pair = 0,      // two spheres touch (restitution + TC model)
   WallX = 1,     // a sphere hits an x wall (elastic for ebc, r_w for dbc)
-  WallY = 2,     // a sphere hits a y wall (elastic)
+  WallY = 2,     // a sphere hits a y wall (the same)
   Floor = 3,     // a sphere hits the (moving) floor
   Cell = 4,      // a sphere crosses a cell face (and, where periodic, wraps)
   Recheck = 5,   // the floor search stopped at a horizon: predict again from there
   None = 6,      // nothing scheduled (a sphere that will never meet anything)
+  WallZ = 7,     // a sphere hits a wall above the floor (the lid)
 };
-inline constexpr int kEventKinds = 7;
+inline constexpr int kEventKinds = 8;
 
 inline constexpr std::string_view event_kind_name(EventKind k) {
-  constexpr std::array<std::string_view, kEventKinds> names{"pair", "wall_x", "wall_y", "floor",
-                                                            "cell", "recheck", "none"};
+  constexpr std::array<std::string_view, kEventKinds> names{
+      "pair", "wall_x", "wall_y", "floor", "cell", "recheck", "none", "wall_z"};
   return names[static_cast<int>(k)];
 }
 
@@ -40,7 +41,7 @@ static_assert(sizeof(Pending) == 32, "two records per cache line");
 
 inline constexpr bool is_collision(EventKind k) {
   return k == EventKind::Pair || k == EventKind::WallX || k == EventKind::WallY ||
-         k == EventKind::Floor;
+         k == EventKind::WallZ || k == EventKind::Floor;
 }
 
 // Events processed, by kind, plus the stale ones discarded (partner changed meanwhile).
@@ -51,7 +52,7 @@ struct EventCounts {
   // pair + wall + floor collisions (the "collisions" of the speed targets)
   std::uint64_t collisions() const {
     return of(EventKind::Pair) + of(EventKind::WallX) + of(EventKind::WallY) +
-           of(EventKind::Floor);
+           of(EventKind::WallZ) + of(EventKind::Floor);
   }
   // every valid event (collisions + cell crossings + rechecks)
   std::uint64_t total() const {

@@ -2,6 +2,7 @@
 // velocities from the run's seed; then the cell grid is laid out and filled.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -50,9 +51,9 @@ void Simulation::Impl::initial_state() {
   const double T0 = scene.real("particles.temperature");
   Rng pos_rng(seed, 0), vel_rng(seed, 1);
 
-  const Axis ax = box.x_boundary == XBoundary::Periodic ? periodic_axis(box.lx, spacing)
-                                                        : walled_axis(box.lx, spacing);
-  const Axis ay = box.y_periodic ? periodic_axis(box.ly, spacing) : walled_axis(box.ly, spacing);
+  const Box& box = cfg.box;
+  const Axis ax = cfg.wrap[0].periodic ? periodic_axis(box.lx, spacing) : walled_axis(box.lx, spacing);
+  const Axis ay = cfg.wrap[1].periodic ? periodic_axis(box.ly, spacing) : walled_axis(box.ly, spacing);
   Axis az;
   if (box.z_periodic) {
     az = periodic_axis(box.lz, spacing);
@@ -67,9 +68,17 @@ void Simulation::Impl::initial_state() {
     az.n = static_cast<int>((n + static_cast<std::size_t>(ax.n) * ay.n - 1) /
                             (static_cast<std::size_t>(ax.n) * ay.n));
     az.step = spacing;
-    az.first = drive->z_max() + 0.5 + 0.05 + 0.5 * (spacing - 1.0);
+    az.first = cfg.drive->z_max() + 0.5 + 0.05 + 0.5 * (spacing - 1.0);
   }
   const std::size_t sites = static_cast<std::size_t>(ax.n) * ay.n * az.n;
+  if (!box.z_periodic) {  // the lattice's top row (with its jitter) under a lid, if any
+    const double top = az.first + (az.n - 1) * az.step + 0.5 * jitter * (spacing - 1.0);
+    if (!cfg.boundary[2]->contains(top, 0.0))
+      throw InputError(fmt::format(
+          "{}: box.lid_height: the initial lattice of {} spheres reaches z = {} and does not fit "
+          "under the lid; raise box.lid_height or lower particles.lattice_spacing",
+          scene.origin(), n, top + 0.5));
+  }
   // which sites are filled: all the lowest ones for the bed, a random subset for a gas
   std::vector<std::size_t> order(sites);
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -93,8 +102,8 @@ void Simulation::Impl::initial_state() {
     auto inside = [](double v, double L) {
       return L - 1.0 > 4e-6 ? std::clamp(v, 0.5 + 1e-6, L - 0.5 - 1e-6) : 0.5 * L;
     };
-    if (box.x_boundary != XBoundary::Periodic) s.p[k].x = inside(s.p[k].x, box.lx);
-    if (!box.y_periodic) s.p[k].y = inside(s.p[k].y, box.ly);
+    if (!cfg.wrap[0].periodic) s.p[k].x = inside(s.p[k].x, box.lx);
+    if (!cfg.wrap[1].periodic) s.p[k].y = inside(s.p[k].y, box.ly);
   }
   const double sd = std::sqrt(T0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -134,10 +143,10 @@ void Simulation::Impl::initial_state() {
       const double top = az.first + (az.n - 1) * az.step;
       height = std::max(4.0 * static_cast<double>(n) / (box.lx * box.ly) + 20.0, top + 10.0);
     }
-    grid.lo[2] = drive->z_min();
+    grid.lo[2] = cfg.drive->z_min();
     grid.n[2] = std::max(1, static_cast<int>(std::ceil(height / cs)));
     grid.size[2] = cs;
-    grid.length[2] = kNever;
+    grid.length[2] = std::numeric_limits<double>::infinity();  // not periodic: no length
   }
   const std::size_t cells = static_cast<std::size_t>(grid.n[0]) * grid.n[1] * grid.n[2];
   if (cells > 200000000)

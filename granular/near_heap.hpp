@@ -7,7 +7,7 @@
 // the four children of a node fill one 64-byte cache line. Sentinel slots after the last
 // (time +inf, index max: after every entry) let the sift take the smallest child without
 // bounds branches, and the pick is arithmetic, not a jump. A sphere's slot is written into
-// its QueueNode (loc >= 0), which the calendar shares.
+// its QueueNode (where >= 0), which the calendar shares.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -17,10 +17,10 @@
 namespace lf::granular {
 
 // Per sphere, owned by the calendar: its event time, its links in a bucket list, and where
-// it is (loc >= 0: heap slot; loc < 0: bucket list -loc - 1).
+// it is (where >= 0: heap slot; where < 0: bucket list -where - 1).
 struct QueueNode {
   double t;
-  std::int32_t next, prev, loc;
+  std::int32_t next, prev, where;
 };
 
 class NearHeap {
@@ -42,7 +42,7 @@ class NearHeap {
   // Sphere k (in the heap) leaves.
   void erase(std::int32_t k) {
     Entry* h = heap();
-    const std::int32_t p = nodes_[k].loc;
+    const std::int32_t p = nodes_[k].where;
     const Entry gone = h[p];
     const Entry last = h[--n_];
     h[n_] = kSentinel;
@@ -54,7 +54,7 @@ class NearHeap {
   }
   // Sphere k (in the heap) moves to time nodes[k].t.
   void update(std::int32_t k) {
-    const std::int32_t p = nodes_[k].loc;
+    const std::int32_t p = nodes_[k].where;
     const Entry e{nodes_[k].t, k};
     if (less(e, heap()[p]))
       up(p, e);
@@ -96,7 +96,7 @@ class NearHeap {
   }
   void place(std::int32_t p, const Entry& e) {
     heap()[p] = e;
-    nodes_[e.k].loc = p;
+    nodes_[e.k].where = p;
   }
   // Sift entry e, to be placed at slot p, towards the root.
   void up(std::int32_t p, Entry e) {

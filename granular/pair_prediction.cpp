@@ -59,14 +59,14 @@ struct Batch {
   }
 };
 
-// Collects all candidates for a scan to come (Simulation::Impl::pregather); gives up
+// Collects all candidates for a scan to come (Prefetcher::collect); gives up
 // (overflow) where they would not fit, and the scan gathers them itself.
 struct Collect {
   std::int32_t* cand;
   int nc = 0;
   bool overflow = false;
   void flush_if_full() {
-    if (nc > Simulation::Impl::kPregather - 8) overflow = true, nc = 0;
+    if (nc > Prefetcher::kMaxCandidates - 8) overflow = true, nc = 0;
   }
 };
 
@@ -134,10 +134,11 @@ __attribute__((target("avx512f,avx512vl,avx512bw"))) void gather_avx512(
 #endif
 
 template <class B>
-void gather(const CellGrid& grid, const Stencil& st, std::int32_t i, B& b) {
+void gather(const CellGrid& grid, const Stencil& st, std::int32_t i, B& b, ScanLevel level) {
 #if defined(LF_GATHER_AVX512)
-  if (scan_level() == ScanLevel::Avx512) return gather_avx512(grid, st, i, b);
+  if (level == ScanLevel::Avx512) return gather_avx512(grid, st, i, b);
 #endif
+  (void)level;
   gather_scalar(grid, st, i, b);
 }
 
@@ -147,35 +148,36 @@ void Simulation::Impl::scan_pairs(std::int32_t i, const std::array<int, 3>& ci, 
                                   double cut, double& best_t, std::int32_t& best_j) {
   ScanFrame f;
   f.me = s.p[i];
-  f.tn = tn, f.g = g, f.hg = 0.5 * g;
+  f.tn = tn, f.g = cfg.g, f.hg = 0.5 * cfg.g;
+  f.level = cfg.scan;
   // Minimum image only where the stencil wraps around (a sphere in the first or last cell
   // of a periodic dimension); elsewhere every candidate is within two cells and the
   // wrap would leave its separation as it is.
   auto wraps = [&](int d) {
-    return grid.periodic[d] && (ci[d] == 0 || ci[d] == grid.n[d] - 1);
+    return cfg.wrap[d].periodic && (ci[d] == 0 || ci[d] == grid.n[d] - 1);
   };
   f.px = wraps(0), f.py = wraps(1), f.pz = wraps(2);
-  f.Lx = grid.length[0], f.Ly = grid.length[1], f.Lz = box.lz;
+  f.Lx = cfg.wrap[0].length, f.Ly = cfg.wrap[1].length, f.Lz = cfg.wrap[2].length;
   f.hx = 0.5 * f.Lx, f.hy = 0.5 * f.Ly, f.hz = 0.5 * f.Lz;
   Batch b(s.p.data(), f, cut);
-  Gathered* got = pre[0].sphere == i ? &pre[0] : pre[1].sphere == i ? &pre[1] : nullptr;
-  if (got) {  // gathered already (pregather)
-    got->sphere = -1;
+  if (Prefetcher::Gathered* got = prefetch.gathered(i, s.p[i].cell)) {
     test_candidates(s.p.data(), got->cand.data(), got->n, f, b.bt, b.bj);
   } else {
-    gather(grid, stencil_of(grid, ci), i, b);
+    gather(grid, stencil_of(grid, ci), i, b, cfg.scan);
     b.flush();
   }
   best_t = b.bt;
   best_j = b.bj;
 }
 
-void Simulation::Impl::pregather(Gathered& slot, std::int32_t j) {
+void Prefetcher::collect(Gathered& slot, std::int32_t j, const State& s, const CellGrid& grid,
+                        ScanLevel level) {
   Collect c{slot.cand.data()};
-  gather(grid, stencil_of(grid, grid.coords(s.p[j].cell)), j, c);
+  gather(grid, stencil_of(grid, grid.coords(s.p[j].cell)), j, c, level);
   if (c.overflow) return;
   for (int k = 0; k < c.nc; ++k) __builtin_prefetch(&s.p[c.cand[k]]);
   slot.sphere = j;
+  slot.cell = s.p[j].cell;
   slot.n = c.nc;
 }
 

@@ -191,24 +191,23 @@ __attribute__((target("avx2"))) void test_avx2(const Sphere* __restrict P,
 
 }  // namespace
 
-ScanLevel scan_level() {
-  static const ScanLevel level = [] {
+ScanLevel scan_level(EngineTuning::Scan wanted) {
 #if defined(LF_PAIR_AVX2)
-    const char* e = std::getenv("LF_PAIR_SCAN");
-    const std::string_view want = e ? e : "";
-    if (want == "scalar") return ScanLevel::Scalar;
+  static const ScanLevel best = [] {  // what the CPU has (it does not change)
     __builtin_cpu_init();  // may run during static initialisation: do not rely on libgcc's order
     if (!__builtin_cpu_supports("avx2")) return ScanLevel::Scalar;
-    if (want == "avx2") return ScanLevel::Avx2;
     if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
         __builtin_cpu_supports("avx512bw"))
       return ScanLevel::Avx512;
     return ScanLevel::Avx2;
-#else
-    return ScanLevel::Scalar;
-#endif
   }();
-  return level;
+  if (wanted == EngineTuning::Scan::Scalar) return ScanLevel::Scalar;
+  if (wanted == EngineTuning::Scan::Avx2) return std::min(best, ScanLevel::Avx2);
+  return best;
+#else
+  (void)wanted;
+  return ScanLevel::Scalar;
+#endif
 }
 
 void test_candidates(const Sphere* __restrict P, std::int32_t* cand, int nc,
@@ -217,7 +216,7 @@ void test_candidates(const Sphere* __restrict P, std::int32_t* cand, int nc,
   // most scans do not wrap (Wrap = false: no minimum-image code in the loop)
   const bool wrap = f.px || f.py || f.pz;
 #if defined(LF_PAIR_AVX2)
-  if (scan_level() != ScanLevel::Scalar) {
+  if (f.level != ScanLevel::Scalar) {
     (wrap ? test_avx2<true> : test_avx2<false>)(P, cand, nc, f, best_t, best_j);
     return;
   }

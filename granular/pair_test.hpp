@@ -7,23 +7,27 @@
 // pair_contact() gives, whichever kernel runs.
 #include <cstdint>
 
+#include "granular/engine_tuning.hpp"
 #include "granular/state.hpp"
 
 namespace lf::granular {
 
-// What the candidate test needs of the scanning sphere and the box.
+// Which vector instructions the scan uses: the best the CPU has, or lower where the
+// engine's tuning asks (EngineTuning::scan: "avx2" = AVX2 test with the plain gather,
+// "scalar" = plain loops); every level gives the same trajectory
+// (tests/granular/engine_tuning_test.cpp).
+enum class ScanLevel { Scalar, Avx2, Avx512 };
+ScanLevel scan_level(EngineTuning::Scan wanted);
+
+// What the candidate test needs of the scanning sphere and the box: the sphere, gravity
+// and the wrap descriptor of each axis (minimum image only where the stencil wraps).
 struct ScanFrame {
   Sphere me;
   double tn, g, hg;
-  bool px, py, pz;  // minimum image along x, y, z (only where the stencil wraps)
-  double Lx, Ly, Lz, hx, hy, hz;
+  bool px, py, pz;  // minimum image along x, y, z
+  double Lx, Ly, Lz, hx, hy, hz;  // periodic lengths and their halves
+  ScanLevel level;
 };
-
-// Which vector instructions the scan uses: chosen once from the CPU, or lowered by the
-// environment variable LF_PAIR_SCAN = "scalar" (plain loops) or "avx2" (AVX2 test, plain
-// gather); tests/cli/granular_simd.sh checks that every level gives the same trajectory.
-enum class ScanLevel { Scalar, Avx2, Avx512 };
-ScanLevel scan_level();
 
 // Fold candidates cand[0..nc) (no -1, not the scanning sphere; repeats allowed) into the
 // running earliest (best_t, best_j); best_j = -1 means "nothing yet". cand[nc .. nc + 3)

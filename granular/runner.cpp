@@ -169,7 +169,7 @@ nlohmann::json run_summary(const Simulation& sim, double wall_seconds, double t_
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& opt, const std::vector<Observer*>& extra) {
-  Simulation sim(scene);
+  Simulation sim(scene, opt.tuning);
   return drive_run(scene, sim, opt, extra, nullptr);
 }
 
@@ -184,7 +184,7 @@ RunResult resume_run(const std::filesystem::path& run_file, const RunOptions& op
   H5Reader in(run_file);
   if (!in.exists("/checkpoint"))
     throw InputError(fmt::format("{}: no /checkpoint to resume from", run_file.string()));
-  Simulation sim(scene, in, "/checkpoint");
+  Simulation sim(scene, in, "/checkpoint", opt.tuning);
   RunOptions o = opt;
   if (!o.duration) o.duration = in.attr_real("/", "t_end");  // the end the run was started for
   return drive_run(scene, sim, o, extra, &in);

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/scene.hpp"
+#include "granular/engine_tuning.hpp"
 #include "granular/observer.hpp"
 
 namespace lf::granular {
@@ -30,6 +31,7 @@ struct RunOptions {
   bool quiet = true;               // no progress line
   bool check = false;              // force the checking mode on (else run.check)
   bool standard_observers = true;  // attach make_standard_observers(scene)
+  EngineTuning tuning;             // how the engine runs (the same trajectory whatever it is)
 };
 
 struct RunResult {

@@ -14,10 +14,15 @@ SceneSchema build() {
          "particles.packing_fraction or particles.number_density)");
   s.choice("box.x_boundary", "ebc", {"pbc", "ebc", "dbc"},
            "x boundaries: periodic, elastic walls, or dissipative walls (box.wall_restitution)");
-  s.choice("box.y_boundary", "ebc", {"ebc", "pbc"}, "y boundaries: elastic walls or periodic");
-  s.choice("box.z_boundary", "floor", {"floor", "pbc"},
-           "z: the vibrated floor with an open top, or periodic (validation boxes)");
-  s.real("box.wall_restitution", 0.9, 0.0, 1.0, "1", "restitution r_w of dissipative x walls");
+  s.choice("box.y_boundary", "ebc", {"ebc", "pbc", "dbc"},
+           "y boundaries: elastic walls, periodic, or dissipative walls (box.wall_restitution)");
+  s.choice("box.z_boundary", "floor", {"floor", "pbc", "lid"},
+           "z: the vibrated floor with an open top, periodic (validation boxes), or the floor "
+           "with a lid (box.lid_height)");
+  s.real("box.wall_restitution", 0.9, 0.0, 1.0, "1", "restitution r_w of dissipative walls");
+  s.real("box.lid_height", 0.0, 0.0, 1e5, "d",
+         "box.z_boundary = lid: height of the static top wall above the floor's rest position");
+  s.real("box.lid_restitution", 1.0, 0.0, 1.0, "1", "box.z_boundary = lid: restitution of the lid");
   // ---- the spheres ----
   s.real("particles.layers", 12.0, 0.0, 1e4, "1",
          "filling layers F = N / (lx ly); used when particles.n = 0");
@@ -74,7 +79,7 @@ SceneSchema build() {
   s.real("observe.column_dx", 1.0, 0.1, 1e3, "d", "column width of n(x, t), v_z(x, t)");
   s.real("observe.xyz_every", 0.0, 0.0, 1e12, "sqrt(d/g)",
          "interval of extended-XYZ particle snapshots (0: none)");
-  // observables issue (granular/observers/): additive keys
+  // windows, transients and column observers (granular/observers/)
   s.real("observe.transient", 10.0, 0.0, 1e12, "sqrt(d/g)",
          "fields, windows and columns ignore samples before this time (initial settling)");
   s.real("observe.window_bin", 2.0, 0.01, 1e3, "d",

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <string_view>
 
 #include <unistd.h>
 
@@ -35,27 +33,29 @@ void Simulation::Impl::configure() {
   auto bad = [&](const std::string& key, const std::string& why) {
     return InputError(fmt::format("{}: {}: {}", origin, key, why));
   };
-  const std::string xb = sc.str("box.x_boundary");
-  box.x_boundary = xb == "pbc" ? XBoundary::Periodic : xb == "dbc" ? XBoundary::Dissipative
-                                                                   : XBoundary::Elastic;
-  box.y_periodic = sc.str("box.y_boundary") == "pbc";
-  box.z_periodic = sc.str("box.z_boundary") == "pbc";
+  Box& box = cfg.box;
+  DriveParams& drive_params = cfg.drive_params;
+  const std::string kinds[3] = {sc.str("box.x_boundary"), sc.str("box.y_boundary"),
+                                sc.str("box.z_boundary")};
+  box.x_boundary = kinds[0] == "pbc" ? XBoundary::Periodic : kinds[0] == "dbc" ? XBoundary::Dissipative
+                                                                               : XBoundary::Elastic;
+  box.y_periodic = kinds[1] == "pbc";
+  box.z_periodic = kinds[2] == "pbc";
   box.wall_restitution = sc.real("box.wall_restitution");
   box.lx = sc.real("box.lx");
   box.ly = sc.real("box.ly");
-  g = sc.real("gravity.g");
-  r_pair = sc.real("particles.restitution");
-  r_floor = sc.real("floor.restitution") < 0 ? r_pair : sc.real("floor.restitution");
-  r_wall = box.x_boundary == XBoundary::Dissipative ? box.wall_restitution : 1.0;
-  t_c = sc.real("particles.tc");
-  collapse_limit = sc.integer("run.collapse_events");
+  cfg.g = sc.real("gravity.g");
+  cfg.r_pair = sc.real("particles.restitution");
+  cfg.r_floor = sc.real("floor.restitution") < 0 ? cfg.r_pair : sc.real("floor.restitution");
+  cfg.t_c = sc.real("particles.tc");
+  cfg.collapse_limit = sc.integer("run.collapse_events");
   seed = static_cast<std::uint64_t>(sc.integer("run.seed"));
 
   std::int64_t n = sc.integer("particles.n");
   const double phi = sc.real("particles.packing_fraction");
   const double dens = sc.real("particles.number_density");
   if (box.z_periodic) {
-    if (g != 0.0) throw bad("gravity.g", "must be 0 with box.z_boundary = \"pbc\"");
+    if (cfg.g != 0.0) throw bad("gravity.g", "must be 0 with box.z_boundary = \"pbc\"");
     if (n <= 0) throw bad("particles.n", "must be given (> 0) for a periodic box");
     if (phi > 0 && dens > 0)
       throw bad("particles.packing_fraction",
@@ -86,19 +86,26 @@ void Simulation::Impl::configure() {
   }
   if (n <= 0) throw bad("particles.n", "no spheres: N = 0");
   if (n > 100000000) throw bad("particles.n", "at most 1e8 spheres");
-  drive = make_drive(drive_params);
+  cfg.drive = make_drive(drive_params);
 
   const double L[3] = {box.lx, box.ly, box.lz};
-  const bool per[3] = {box.x_boundary == XBoundary::Periodic, box.y_periodic, box.z_periodic};
   const char* key[3] = {"box.lx", "box.ly", "box.lz"};
   const double cs = sc.real("cells.size");
+  cfg.n_wall_axes = 0;
   for (int d = 0; d < 3; ++d) {
-    if (per[d] && L[d] < 3.0 * cs)
+    cfg.boundary[d] = make_boundary(kinds[d], BoundarySite{sc, d, L[d]});
+    cfg.wrap[d] = cfg.boundary[d]->wrap();
+    if (cfg.boundary[d]->has_walls()) cfg.wall_axes[cfg.n_wall_axes++] = d;
+    const bool per = cfg.wrap[d].periodic;
+    if (per && L[d] < 3.0 * cs)
       throw bad(key[d], fmt::format("a periodic length must be >= 3 cells.size = {} (is {})",
                                     3.0 * cs, L[d]));
-    if (!per[d] && d < 2 && L[d] < 1.0) throw bad(key[d], "must be >= 1 (one diameter)");
+    if (!per && d < 2 && L[d] < 1.0) throw bad(key[d], "must be >= 1 (one diameter)");
   }
-  grid.periodic = {per[0], per[1], per[2]};
+  if (box.has_floor() && !cfg.boundary[2]->contains(cfg.drive->z_max() + 0.5, 0.0))
+    throw bad("box.lid_height", "leaves no room for a sphere above the floor's highest position");
+  cfg.scan = scan_level(cfg.tuning.scan);
+  grid.periodic = {cfg.wrap[0].periodic, cfg.wrap[1].periodic, cfg.wrap[2].periodic};
   for (int d = 0; d < 2; ++d) {
     grid.n[d] = std::max(1, static_cast<int>(std::floor(L[d] / cs)));
     grid.size[d] = L[d] / grid.n[d];
@@ -108,7 +115,7 @@ void Simulation::Impl::configure() {
   s.resize(static_cast<std::size_t>(n));
   ev.assign(static_cast<std::size_t>(n),
             Pending{kInf, -kInf, -1, 0, EventKind::None, EventKind::None});
-  s.g = g;
+  s.g = cfg.g;
 }
 
 void Simulation::Impl::schedule_all() {
@@ -134,23 +141,16 @@ void Simulation::Impl::schedule_all() {
 void Simulation::Impl::predict_local(std::int32_t i, bool full) {
   double best = kInf;
   EventKind kind = EventKind::None;
-  // Time until a sphere at `pos` moving at `v` touches a wall at 0 or `length` (radius 1/2).
-  auto wall_time = [](double pos, double v, double length) {
-    if (v > 0) return entering_root(length - 0.5 - pos, -v, 0.0);
-    if (v < 0) return entering_root(pos - 0.5, v, 0.0);
-    return kNever;
-  };
-  if (box.x_boundary != XBoundary::Periodic) {
-    const double tau = wall_time(s.p[i].x, s.p[i].vx, box.lx);
-    if (s.p[i].t + tau < best) best = s.p[i].t + tau, kind = EventKind::WallX;
+  const Sphere& p = s.p[i];
+  const double pos[3] = {p.x, p.y, p.z}, vel[3] = {p.vx, p.vy, p.vz};
+  for (int w = 0; w < cfg.n_wall_axes; ++w) {
+    const int d = cfg.wall_axes[w];
+    const double tau = cfg.boundary[d]->time_to_contact(pos[d], vel[d], d == 2 ? -cfg.g : 0.0);
+    if (p.t + tau < best) best = p.t + tau, kind = wall_event(d);
   }
-  if (!box.y_periodic) {
-    const double tau = wall_time(s.p[i].y, s.p[i].vy, box.ly);
-    if (s.p[i].t + tau < best) best = s.p[i].t + tau, kind = EventKind::WallY;
-  }
-  if (box.has_floor()) {
-    const FloorHit h = full ? drive->next_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g)
-                            : drive->bound_contact(s.p[i].t, s.p[i].z, s.p[i].vz, g);
+  if (cfg.box.has_floor()) {
+    const FloorHit h = full ? cfg.drive->next_contact(p.t, p.z, p.vz, cfg.g)
+                            : cfg.drive->bound_contact(p.t, p.z, p.vz, cfg.g);
     if (h.t < best) best = h.t, kind = h.recheck ? EventKind::Recheck : EventKind::Floor;
   }
   ev[i].loc_time = best;
@@ -168,6 +168,7 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
   // either way): x and y (and z without gravity) are crossed along a line. An open end
   // (face at +-inf) or a velocity 0 gives no crossing. SSE2 max/min select as
   // std::max(0.0, tau) and "tc < t_cell" would, without the jumps a compiler makes of them.
+  const double g = cfg.g;
   const int nlin = g == 0.0 ? 3 : 2;
   const double pos[3] = {me.x, me.y, me.z};
   const double vel[3] = {me.vx, me.vy, me.vz};
@@ -228,120 +229,9 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
 // processing
 // ------------------------------------------------------------------------------------
 
-double Simulation::Impl::restitution(std::int32_t i, std::int32_t j, double te, double r) const {
-  // TC model: elastic when either partner collided less than t_c ago
-  if (te - ev[i].last_collision < t_c) return 1.0;
-  if (j >= 0 && te - ev[j].last_collision < t_c) return 1.0;
-  return r;
-}
-
-void Simulation::Impl::collide_pair(std::int32_t i, std::int32_t j, double te) {
-  if (pregather_on) {  // the data exceed the L2 cache: request what is needed later now
-    queue.prefetch(j);
-    __builtin_prefetch(&ev[j]);  // its TC clock sets the restitution: the scans wait for it
-    pregather(pre[0], j);         // (i's candidates were gathered at the event's start)
-  }
-  s.advance(i, te);
-  s.advance(j, te);
-  double rx = s.p[i].x - s.p[j].x, ry = s.p[i].y - s.p[j].y, rz = s.p[i].z - s.p[j].z;
-  // minimum image (the partners touch: |r| is about 1 or about L - 1)
-  auto wrap = [](double r, double L) { return r > 0.5 * L ? r - L : (r < -0.5 * L ? r + L : r); };
-  if (grid.periodic[0]) rx = wrap(rx, grid.length[0]);
-  if (grid.periodic[1]) ry = wrap(ry, grid.length[1]);
-  if (grid.periodic[2]) rz = wrap(rz, box.lz);
-  const double inv = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
-  rx *= inv, ry *= inv, rz *= inv;
-  const double vn = (s.p[i].vx - s.p[j].vx) * rx + (s.p[i].vy - s.p[j].vy) * ry + (s.p[i].vz - s.p[j].vz) * rz;
-  if (vn < 0.0) {
-    const double r = restitution(i, j, te, r_pair);
-    const double f = 0.5 * (1.0 + r) * vn;
-    s.p[i].vx -= f * rx, s.p[i].vy -= f * ry, s.p[i].vz -= f * rz;
-    s.p[j].vx += f * rx, s.p[j].vy += f * ry, s.p[j].vz += f * rz;
-    dissipated += 0.25 * (1.0 - r * r) * vn * vn;
-  }
-  ++s.p[i].counter, ++s.p[j].counter;
-  ev[i].last_collision = ev[j].last_collision = te;
-  predict_local(i);
-  predict_local(j);
-  reschedule(i, te);
-  reschedule(j, te);
-}
-
-void Simulation::Impl::collide_floor(std::int32_t i, double te) {
-  s.advance(i, te);
-  const double uf = drive->vz(te);
-  const double w = s.p[i].vz - uf;
-  if (w < 0.0) {
-    const double r = restitution(i, -1, te, r_floor);
-    const double vnew = uf - r * w;
-    floor_work += (vnew - s.p[i].vz) * uf;  // impulse x floor velocity
-    dissipated += 0.5 * (1.0 - r * r) * w * w;
-    s.p[i].vz = vnew;
-  }
-  ++s.p[i].counter;
-  ev[i].last_collision = te;
-  predict_local(i);
-  reschedule(i, te);
-}
-
-void Simulation::Impl::collide_wall(std::int32_t i, int dim, double te) {
-  s.advance(i, te);
-  double& v = dim == 0 ? s.p[i].vx : s.p[i].vy;
-  const double pos = dim == 0 ? s.p[i].x : s.p[i].y;
-  const double L = dim == 0 ? box.lx : box.ly;
-  const bool approaching = pos < 0.5 * L ? v < 0.0 : v > 0.0;
-  if (approaching) {
-    const double r = dim == 0 ? restitution(i, -1, te, r_wall) : 1.0;
-    dissipated += 0.5 * (1.0 - r * r) * v * v;
-    v = -r * v;
-  }
-  ++s.p[i].counter;
-  ev[i].last_collision = te;
-  predict_local(i);
-  reschedule(i, te);
-}
-
-void Simulation::Impl::cross_cell(std::int32_t i, double te) {
-  s.advance(i, te);
-  const int code = ev[i].partner;
-  const int d = code >> 1;
-  const bool up = code & 1;
-  std::array<int, 3> c = grid.coords(s.p[i].cell);
-  c[d] += up ? 1 : -1;
-  if (grid.periodic[d]) {
-    double& pos = d == 0 ? s.p[i].x : d == 1 ? s.p[i].y : s.p[i].z;
-    const double L = d == 2 ? box.lz : grid.length[d];
-    if (c[d] == grid.n[d]) c[d] = 0, pos -= L;
-    if (c[d] < 0) c[d] = grid.n[d] - 1, pos += L;
-  }
-  grid.remove(i, s.p[i].cell);
-  s.p[i].cell = grid.cell_id(c[0], c[1], c[2]);
-  grid.insert(i, s.p[i].cell);
-  reschedule(i, te);
-}
-
-// Sphere i's calendar node for its update to come, and the records and bookkeeping of the
-// calendar's next entries, an event ahead.
-void Simulation::Impl::fetch_soon(std::int32_t i) {
-  queue.prefetch(i);
-  const auto n = static_cast<std::int32_t>(ev.size());
-  for (int c = 0; c < EventQueue::kSoon; ++c) {
-    const std::int32_t k = queue.soon(c);
-    if (k < n) {
-      __builtin_prefetch(&ev[k]);
-      __builtin_prefetch(&s.p[k]);
-    }
-  }
-}
-
 void Simulation::Impl::process(std::int32_t i, double te) {
-  if (pregather_on) fetch_soon(i);
   const EventKind kind = ev[i].kind;
-  if (pregather_on) {
-    pre[0].sphere = pre[1].sphere = -1;
-    // every kind but a crossing scans i in the cell it is in now (a stale pair too)
-    if (kind != EventKind::Cell && kind != EventKind::None) pregather(pre[1], i);
-  }
+  prefetch.event_starts(i, kind, queue, ev, s, grid, cfg.scan);
   const std::int32_t partner = kind == EventKind::Pair ? ev[i].partner : -1;
   if (kind == EventKind::Pair) {
     const std::int32_t j = partner;
@@ -358,6 +248,8 @@ void Simulation::Impl::process(std::int32_t i, double te) {
     collide_wall(i, 0, te);
   } else if (kind == EventKind::WallY) {
     collide_wall(i, 1, te);
+  } else if (kind == EventKind::WallZ) {
+    collide_wall(i, 2, te);
   } else if (kind == EventKind::Cell) {
     cross_cell(i, te);
   } else if (kind == EventKind::Recheck) {
@@ -371,7 +263,7 @@ void Simulation::Impl::process(std::int32_t i, double te) {
   // inelastic collapse: events piling up at one instant (time advancing by a few ulps at
   // most: a ball whose bounces are below round-off steps the clock one ulp per event)
   if (te - last_event_t <= 8.0 * std::numeric_limits<double>::epsilon() * std::abs(te)) {
-    if (++same_time_run >= collapse_limit)
+    if (++same_time_run >= cfg.collapse_limit)
       throw CollapseError(
           fmt::format("inelastic collapse at t = {:.17g}: {} events in a row without time "
                       "advancing (last: {} of sphere {}); use the TC model (particles.tc > 0) "
@@ -382,7 +274,7 @@ void Simulation::Impl::process(std::int32_t i, double te) {
     same_time_run = 0;
   }
   last_event_t = te;
-  if (checking) {
+  if (clock.checking) {
     check_sphere(i, te);
     if (partner >= 0) check_sphere(partner, te);
   }
@@ -411,11 +303,11 @@ Sample Simulation::Impl::synchronise(double at) {
   out.t = at;
   out.n = n;
   out.x = sx, out.y = sy, out.z = sz, out.vx = svx, out.vy = svy, out.vz = svz;
-  out.floor_z = box.has_floor() ? drive->z(at) : 0.0;
-  out.floor_vz = box.has_floor() ? drive->vz(at) : 0.0;
-  out.box = &box;
-  out.drive = &drive_params;
-  out.g = g;
+  out.floor_z = cfg.box.has_floor() ? cfg.drive->z(at) : 0.0;
+  out.floor_vz = cfg.box.has_floor() ? cfg.drive->vz(at) : 0.0;
+  out.box = &cfg.box;
+  out.drive = &cfg.drive_params;
+  out.g = cfg.g;
   return out;
 }
 
@@ -430,24 +322,37 @@ std::int64_t first_index_after(double t, double dt) {
 }
 }  // namespace
 
-void Simulation::Impl::refresh_next_sample() {
+void SampleClock::refresh_next_sample() {
   next_sample = kInf;
   for (const auto& sp : samplers) next_sample = std::min(next_sample, static_cast<double>(sp.k) * sp.dt);
+}
+
+void SampleClock::start(double t) {
+  for (auto& sp : samplers) sp.k = first_index_after(t, sp.dt);
+  refresh_next_sample();
+  check_k = first_index_after(t, check_interval);
+  next_check = checking ? static_cast<double>(check_k) * check_interval : kInf;
+}
+
+void SampleClock::set_checking(bool on, double interval, bool started, double t) {
+  checking = on;
+  check_interval = interval > 0 ? interval : 1.0;
+  if (started) {
+    check_k = first_index_after(t, check_interval);
+    next_check = on ? static_cast<double>(check_k) * check_interval : kInf;
+  }
 }
 
 void Simulation::Impl::start() {
   started = true;
   t_start = t;
-  for (auto& sp : samplers) sp.k = first_index_after(t, sp.dt);
-  refresh_next_sample();
-  check_k = first_index_after(t, check_interval);
-  next_check = checking ? static_cast<double>(check_k) * check_interval : kInf;
+  clock.start(t);
   RunInfo info;
   info.scene = &scene;
   info.n_particles = s.size();
-  info.box = box;
-  info.drive = drive_params;
-  info.g = g;
+  info.box = cfg.box;
+  info.drive = cfg.drive_params;
+  info.g = cfg.g;
   info.t_start = t;
   info.t_end = t_end_info;
   info.seed = seed;
@@ -458,27 +363,20 @@ void Simulation::Impl::start() {
 
 void Simulation::Impl::deliver_samples() {
   const Sample smp = synchronise(t);
-  for (auto& sp : samplers) {
+  for (auto& sp : clock.samplers) {
     if (static_cast<double>(sp.k) * sp.dt == t) {
       sp.obs->on_sample(smp);
       ++sp.k;
     }
   }
-  refresh_next_sample();
+  clock.refresh_next_sample();
 }
 
 namespace {
-// Starting an event's loads early (Impl::pregather, fetch_soon) pays where the engine's
-// data exceed a core's L2 cache: the wide bed ran 3-7% faster with a pair's second sphere
-// gathered early, and 7-16% faster again with the rest; where the data fit, the early
-// gather cost the narrow bed 2-5% (bench/results/granular_engine.md). It changes nothing
-// but speed.
-// LF_PREGATHER = "on" or "off" overrides the choice (tests/cli/granular_simd.sh).
-bool pregather_pays(std::size_t engine_bytes) {
-  const char* e = std::getenv("LF_PREGATHER");
-  const std::string_view want = e ? e : "";
-  if (want == "on") return true;
-  if (want == "off") return false;
+// Starting an event's loads early (Prefetcher) pays where the engine's data exceed a core's
+// L2 cache; where they fit, it costs a few percent (bench/results/granular_engine.md).
+bool prefetch_pays(EngineTuning::Prefetch p, std::size_t engine_bytes) {
+  if (p != EngineTuning::Prefetch::Auto) return p == EngineTuning::Prefetch::On;
   const long l2 = sysconf(_SC_LEVEL2_CACHE_SIZE);
   return engine_bytes > static_cast<std::size_t>(l2 > 0 ? l2 : 1L << 20);
 }
@@ -488,14 +386,14 @@ Simulation::Stop Simulation::run_until(double t_end) {
   Impl& m = *impl_;
   if (!m.started) {
     m.start();
-    m.pregather_on = pregather_pays(memory_bytes());
+    m.prefetch.set_on(prefetch_pays(m.cfg.tuning.prefetch, memory_bytes()));
   }
   if (t_end < m.t) t_end = m.t;
   std::uint32_t polls = 0;
   while (true) {
     const std::int32_t i = m.queue.top();
     const double te = m.queue.top_time();
-    const double aux = std::min(m.next_sample, m.next_check);
+    const double aux = m.clock.next();
     if (te <= t_end && te <= aux) {
       m.process(i, te);
       m.t = te;
@@ -504,12 +402,12 @@ Simulation::Stop Simulation::run_until(double t_end) {
     }
     if (aux <= t_end) {
       m.t = aux;
-      if (m.next_check == aux) {
+      if (m.clock.next_check == aux) {
         m.check_all(aux);
-        ++m.check_k;
-        m.next_check = static_cast<double>(m.check_k) * m.check_interval;
+        ++m.clock.check_k;
+        m.clock.next_check = static_cast<double>(m.clock.check_k) * m.clock.check_interval;
       }
-      if (m.next_sample == aux) m.deliver_samples();
+      if (m.clock.next_sample == aux) m.deliver_samples();
       continue;
     }
     m.t = t_end;
@@ -521,7 +419,8 @@ Simulation::Stop Simulation::run_until(double t_end) {
 // the public face
 // ------------------------------------------------------------------------------------
 
-Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {
+Simulation::Simulation(const Scene& scene, const EngineTuning& tuning)
+    : impl_(std::make_unique<Impl>(scene, tuning)) {
   impl_->configure();
   impl_->rng.reseed(impl_->seed, 0);
   impl_->initial_state();
@@ -541,8 +440,29 @@ void Simulation::attach(Observer& obs) {
   if (m.started) throw std::logic_error("Simulation::attach: attach observers before running");
   m.observers.push_back(&obs);
   const double dt = obs.sample_interval();
-  if (dt > 0) m.samplers.push_back({&obs, dt, 1});
+  if (dt > 0) m.clock.samplers.push_back({&obs, dt, 1});
   if (obs.wants_events()) m.event_observers.push_back(&obs);
+}
+
+void Simulation::place(const std::vector<Placement>& spheres) {
+  Impl& m = *impl_;
+  if (m.started) throw std::logic_error("Simulation::place: place spheres before running");
+  if (spheres.size() != m.s.size())
+    throw std::logic_error(fmt::format("Simulation::place: {} spheres for a run of {}",
+                                       spheres.size(), m.s.size()));
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const Placement& q = spheres[k];
+    Sphere& p = m.s.p[k];
+    m.grid.remove(static_cast<std::int32_t>(k), p.cell);
+    p.x = q.x, p.y = q.y, p.z = q.z, p.vx = q.vx, p.vy = q.vy, p.vz = q.vz;
+    p.t = m.t;
+    p.cell = m.grid.cell_id(m.grid.coord(0, p.x), m.grid.coord(1, p.y), m.grid.coord(2, p.z));
+    m.grid.insert(static_cast<std::int32_t>(k), p.cell);
+  }
+  m.schedule_all();
+  m.floor_work = m.dissipated = 0;
+  const EnergyBalance e = energy();
+  m.e_initial = e.kinetic + e.potential;
 }
 
 void Simulation::set_end_time(double t_end) { impl_->t_end_info = t_end; }
@@ -558,10 +478,14 @@ double Simulation::time() const { return impl_->t; }
 std::size_t Simulation::n_particles() const { return impl_->s.size(); }
 const State& Simulation::state() const { return impl_->s; }
 Sample Simulation::sample() { return impl_->synchronise(impl_->t); }
-const Box& Simulation::box() const { return impl_->box; }
-const DriveParams& Simulation::drive() const { return impl_->drive_params; }
-double Simulation::floor_z(double t) const { return impl_->box.has_floor() ? impl_->drive->z(t) : 0.0; }
-double Simulation::floor_vz(double t) const { return impl_->box.has_floor() ? impl_->drive->vz(t) : 0.0; }
+const Box& Simulation::box() const { return impl_->cfg.box; }
+const DriveParams& Simulation::drive() const { return impl_->cfg.drive_params; }
+double Simulation::floor_z(double t) const {
+  return impl_->cfg.box.has_floor() ? impl_->cfg.drive->z(t) : 0.0;
+}
+double Simulation::floor_vz(double t) const {
+  return impl_->cfg.box.has_floor() ? impl_->cfg.drive->vz(t) : 0.0;
+}
 const EventCounts& Simulation::events() const { return impl_->counts; }
 std::uint64_t Simulation::seed() const { return impl_->seed; }
 
@@ -576,7 +500,7 @@ EnergyBalance Simulation::energy() const {
     pe += s.z_at(k, m.t);
   }
   e.kinetic = 0.5 * ke;
-  e.potential = m.g * pe;
+  e.potential = m.cfg.g * pe;
   e.initial = m.e_initial;
   e.floor_work = m.floor_work;
   e.dissipated = m.dissipated;
@@ -599,13 +523,7 @@ double Simulation::kinetic_temperature() const {
 }
 
 void Simulation::set_checking(bool on, double check_interval) {
-  Impl& m = *impl_;
-  m.checking = on;
-  m.check_interval = check_interval > 0 ? check_interval : 1.0;
-  if (m.started) {
-    m.check_k = first_index_after(m.t, m.check_interval);
-    m.next_check = on ? static_cast<double>(m.check_k) * m.check_interval : kInf;
-  }
+  impl_->clock.set_checking(on, check_interval, impl_->started, impl_->t);
 }
 
 void Simulation::check() const { impl_->check_all(impl_->t); }

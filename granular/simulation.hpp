@@ -19,6 +19,7 @@
 
 #include "common/error.hpp"
 #include "granular/box.hpp"
+#include "granular/engine_tuning.hpp"
 #include "granular/events.hpp"
 #include "granular/observer.hpp"
 #include "granular/state.hpp"
@@ -54,15 +55,26 @@ class Simulation {
  public:
   // A fresh run: initial state (jittered lattice, Gaussian velocities) from the scene's
   // run.seed. Throws InputError for an impossible scene (too many spheres for the box...).
-  explicit Simulation(const Scene& scene);
+  // `tuning` chooses how the engine runs (never what it computes: engine_tuning.hpp).
+  explicit Simulation(const Scene& scene, const EngineTuning& tuning = {});
   // A resumed run: the whole state (particles, event calendar, counters, energy
   // bookkeeping, generator) from a checkpoint group written by save_checkpoint(). The
   // scene must be the one stored with the checkpoint (run.duration and run.* may differ).
   Simulation(const Scene& scene, const H5Reader& checkpoint,
-             const std::string& group = "/checkpoint");
+             const std::string& group = "/checkpoint", const EngineTuning& tuning = {});
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
+
+  // Positions and velocities of the caller's choosing (a prepared initial condition, a
+  // test's collision), all at time(), before the first run_until: the spheres are binned
+  // again, every prediction made anew and the energy bookkeeping restarted. Not validated:
+  // check() says whether the state is possible. Throws std::logic_error after a run has
+  // started or when the count differs from n_particles().
+  struct Placement {
+    double x, y, z, vx, vy, vz;
+  };
+  void place(const std::vector<Placement>& spheres);
 
   // Observers are not owned and must outlive the runs. Attach before the first run_until.
   void attach(Observer& obs);

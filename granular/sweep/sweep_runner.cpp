@@ -57,7 +57,8 @@ void write_json_atomic(const fs::path& p, const nlohmann::json& j) { write_text_
 
 }  // namespace
 
-nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, bool* resumed, bool* skipped) {
+nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, bool* resumed, bool* skipped,
+                         const EngineTuning& tuning) {
   const fs::path dir = plan.out_dir / pt.name;
   const fs::path run = dir / "RUN.h5", result = dir / "result.json";
   if (skipped) *skipped = false;
@@ -77,6 +78,7 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
   RunOptions ro;
   ro.out_dir = dir;
   ro.quiet = true;
+  ro.tuning = tuning;
   double wall = 0;
   // wall time of earlier invocations (kept across resumes)
   const fs::path wall_file = dir / "wall_seconds";
@@ -151,7 +153,7 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
       if (i >= mine.size()) return;
       bool intr = false, res = false, skip = false;
       try {
-        run_point(plan, *mine[i], &intr, &res, &skip);
+        run_point(plan, *mine[i], &intr, &res, &skip, opt.tuning);
         std::lock_guard lock(m);
         if (intr) {
           out.interrupted = true;

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "granular/engine_tuning.hpp"
 #include "granular/sweep/sweep_plan.hpp"
 
 namespace lf::granular::sweep {
@@ -22,6 +23,7 @@ struct SweepOptions {
   int rank = 0, ranks = 1;
   std::function<void()> barrier;  // MPI_Barrier under MPI; nothing otherwise
   bool quiet = true;
+  EngineTuning tuning;  // every point's (granular/engine_tuning.hpp)
 };
 
 struct SweepOutcome {
@@ -34,6 +36,6 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt);
 
 // One point, as a worker does it (exposed for tests). Returns its result row.
 nlohmann::json run_point(const Plan& plan, const Point& p, bool* interrupted = nullptr, bool* resumed = nullptr,
-                         bool* skipped = nullptr);
+                         bool* skipped = nullptr, const EngineTuning& tuning = {});
 
 }  // namespace lf::granular::sweep

@@ -37,7 +37,7 @@ for k in ["n_particles", "duration", "events", "collisions_per_particle_per_time
 assert j["n_particles"] == 300, j["n_particles"]
 assert abs(j["duration"] - 4.0) < 1e-12
 ev = j["events"]
-assert ev["total"] == sum(ev[k] for k in ["pair", "wall_x", "wall_y", "floor", "cell", "recheck"])
+assert ev["total"] == sum(ev[k] for k in ["pair", "wall_x", "wall_y", "wall_z", "floor", "cell", "recheck"])
 assert ev["pair"] > 0 and ev["floor"] > 0
 g = 2 * ev["pair"] / (j["n_particles"] * j["duration"])
 assert abs(j["collisions_per_particle_per_time"] - g) < 1e-9 * g
