@@ -1,4 +1,4 @@
-// The elastic hard-sphere gas in a periodic box: conservation laws, Maxwell distribution,
+// The elastic hard-sphere gas in a periodic box: conservation laws, relaxation to Maxwell,
 // and the collision frequency against the exact hard-sphere relation with the
 // Carnahan-Starling contact value (Enskog): Gamma = 4 sqrt(pi) n d^2 chi sqrt(T/m).
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 
 #include <gsl/gsl_cdf.h>
 
+#include "common/rng.hpp"
 #include "granular/simulation.hpp"
 #include "helpers.hpp"
 
@@ -40,13 +41,8 @@ TEST(ElasticGas, ConservesEnergyAndMomentumOverAMillionEvents) {
   EXPECT_EQ(sim.energy().dissipated, 0.0);
 }
 
-TEST(ElasticGas, VelocitiesAreMaxwellian) {
-  // start far from Maxwell (every sphere has the same speed would be ideal; here the
-  // Gaussian start is rescaled, so test after many collisions per sphere)
-  Simulation sim(test::gas(2000, 0.2, 1.0, 11));
-  sim.run(20.0);  // ~ 80 collisions per sphere
-  const auto s = sim.sample();
-  const double T = sim.kinetic_temperature();
+// Kolmogorov-Smirnov distance of the pooled velocity components from N(0, T).
+double ks_from_gaussian(const Sample& s, double T) {
   std::vector<double> v(s.vx.begin(), s.vx.end());
   v.insert(v.end(), s.vy.begin(), s.vy.end());
   v.insert(v.end(), s.vz.begin(), s.vz.end());
@@ -57,10 +53,31 @@ TEST(ElasticGas, VelocitiesAreMaxwellian) {
     const double F = gsl_cdf_gaussian_P(v[k], std::sqrt(T));
     dmax = std::max({dmax, std::abs(F - k / nn), std::abs(F - (k + 1) / nn)});
   }
-  // Kolmogorov-Smirnov at the 1% level: D < 1.63 / sqrt(n)
-  EXPECT_LT(dmax, 1.63 / std::sqrt(nn)) << "KS distance " << dmax;
-  // and one component alone against the right variance, not a different one
-  EXPECT_NEAR(T, 1.0, 1e-9);  // elastic: T conserved exactly
+  return dmax;
+}
+
+TEST(ElasticGas, MonokineticStartRelaxesToMaxwell) {
+  // every sphere at the same speed sqrt(3) in a random direction: each component is then
+  // uniform on [-sqrt 3, sqrt 3], far from Gaussian; collisions alone make it Maxwellian
+  Simulation sim(test::gas(2000, 0.2, 1.0, 11));
+  const Sample s0 = sim.sample();
+  std::vector<Simulation::Placement> start(s0.n);
+  Rng dir(99, 0);
+  for (std::size_t k = 0; k < s0.n; ++k) {
+    const double cz = 2.0 * dir.uniform() - 1.0, phi = 2.0 * std::numbers::pi * dir.uniform();
+    const double sz = std::sqrt(1.0 - cz * cz), v = std::sqrt(3.0);
+    start[k] = {s0.x[k], s0.y[k], s0.z[k], v * sz * std::cos(phi), v * sz * std::sin(phi), v * cz};
+  }
+  sim.place(start);
+  const double T0 = sim.kinetic_temperature();
+  const double nn = 3.0 * static_cast<double>(s0.n);
+  const double d0 = ks_from_gaussian(sim.sample(), T0);
+  // Kolmogorov-Smirnov at the 1% level: D < 1.63 / sqrt(n); the start must fail it
+  EXPECT_GT(d0, 1.63 / std::sqrt(nn)) << "the monokinetic start already looks Maxwellian";
+  sim.run(20.0);  // ~ 80 collisions per sphere
+  const double d1 = ks_from_gaussian(sim.sample(), sim.kinetic_temperature());
+  EXPECT_LT(d1, 1.63 / std::sqrt(nn)) << "KS distance " << d1 << " (start " << d0 << ")";
+  EXPECT_NEAR(sim.kinetic_temperature(), T0, 1e-9 * T0);  // elastic: T conserved exactly
 }
 
 void expect_enskog(double phi, int n, double duration) {
