@@ -1,7 +1,7 @@
 // Realisation-steps per second of each scheme on one core (threads = 1), cubic and quintic,
 // M = 8192 realisations, sampling |a| only every 100 steps (the integrator, not the
 // histogram, is what is timed), per CPU second. Target: >= 5e7 /s for cubic Euler-Maruyama.
-//   build-lang/bin/langevin_throughput --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bin/langevin_throughput --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include "continuum/langevin/ensemble.hpp"

@@ -3,7 +3,7 @@
 // and the largest dt each scheme survives (no realisation diverges) for the quintic at
 // D = 1e-3. Every run has the same samples (M realisations x 100 samples one relaxation
 // time apart), so the statistical floor of L1 is the same for all points.
-//   build-lang/bin/langevin_work_precision --benchmark_out=bench/results/langevin_work_precision.json
+//   build/bin/langevin_work_precision --benchmark_out=bench/results/langevin_work_precision.json
 //       --benchmark_out_format=json
 //   (and --benchmark_filter=BM_Survival --benchmark_out=bench/results/langevin_survival.json ...)
 //   /usr/bin/python3 bench/results/langevin_plot.py

@@ -1,7 +1,7 @@
 // Cost of the standard normal deviates the Swift-Hohenberg noise draws (N per step):
 // the ziggurat (continuum/sh/normal.hpp) one call at a time, as the noise draws them, and
 // lf::Rng::normal() (polar method) for scale.
-//   build-sh/bin/sh_normal --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bin/sh_normal --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <vector>

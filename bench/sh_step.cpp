@@ -1,7 +1,7 @@
 // Cost of one stochastic Swift-Hohenberg step per scheme and N (FFTW_MEASURE plans,
 // noise on): the per-step times the XMDS2 comparison (bench/peers/xmds2_sh.sh) and the
 // work-precision diagram (bench/sh_work_precision.cpp) rest on.
-//   build-sh/bin/sh_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bin/sh_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>

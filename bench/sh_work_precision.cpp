@@ -5,7 +5,7 @@
 // SUNDIALS CVODE reference (rtol 1e-12). Time = CPU seconds of the run (median of 3; the
 // machine is shared, CPU time is the steadier measure), wall seconds alongside. A dt that
 // does not divide T is shortened to T / ceil(T / dt), so every run ends exactly at T.
-//   build-sh/bin/sh_work_precision [OUTDIR]   -> OUTDIR/sh_work_precision.csv, sh_stable_dt.csv
+//   build/bin/sh_work_precision [OUTDIR]   -> OUTDIR/sh_work_precision.csv, sh_stable_dt.csv
 // (not a Google Benchmark program: each point is a whole run with its own error.)
 #include <algorithm>
 #include <chrono>
