@@ -34,12 +34,13 @@ class Prefetcher {
   bool on() const { return on_; }
   void set_on(bool on) { on_ = on; }
 
-  // Sphere i's event of kind `kind` begins.
-  void event_starts(std::int32_t i, EventKind kind, const EventQueue& queue,
-                    const std::vector<Pending>& ev, const State& s, const CellGrid& grid,
-                    ScanLevel level) {
+  // Sphere i's event begins (called before the event reads i's bookkeeping, so that the
+  // next events' loads start before that one may have to wait for memory).
+  void event_starts(std::int32_t i, const EventQueue& queue, const std::vector<Pending>& ev,
+                    const State& s, const CellGrid& grid, ScanLevel level) {
     if (!on_) return;
     fetch_soon(i, queue, ev, s);
+    const EventKind kind = ev[i].kind;
     slot_[0].sphere = slot_[1].sphere = -1;
     // every kind but a crossing scans i in the cell it is in now (a stale pair too)
     if (kind != EventKind::Cell && kind != EventKind::None) collect(slot_[1], i, s, grid, level);

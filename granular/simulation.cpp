@@ -230,8 +230,8 @@ double Simulation::Impl::predict(std::int32_t i, double tn) {
 // ------------------------------------------------------------------------------------
 
 void Simulation::Impl::process(std::int32_t i, double te) {
+  prefetch.event_starts(i, queue, ev, s, grid, cfg.scan);
   const EventKind kind = ev[i].kind;
-  prefetch.event_starts(i, kind, queue, ev, s, grid, cfg.scan);
   const std::int32_t partner = kind == EventKind::Pair ? ev[i].partner : -1;
   if (kind == EventKind::Pair) {
     const std::int32_t j = partner;
