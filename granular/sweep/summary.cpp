@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 
@@ -12,6 +11,7 @@
 #include "common/h5.hpp"
 #include "common/provenance.hpp"
 #include "common/summary_columns.hpp"
+#include "common/text_file.hpp"
 
 namespace lf::granular::sweep {
 
@@ -43,15 +43,7 @@ std::string cell(const nlohmann::json& r, const Col& c) {
   const double v = num(r, c.name);
   return std::isfinite(v) ? fmt::format("{:.10g}", v) : "nan";
 }
-void write_file(const std::filesystem::path& p, const std::string& text) {
-  const auto partial = p.string() + ".partial";
-  {
-    std::ofstream o(partial);
-    o << text;
-    if (!o) throw RunError(fmt::format("cannot write '{}'", partial));
-  }
-  std::filesystem::rename(partial, p);
-}
+void write_file(const std::filesystem::path& p, const std::string& text) { write_text_atomic(p, text); }
 
 // The two readings of <C>_t, each through both criteria.
 constexpr std::pair<const char*, const char*> kReadings[] = {{"field", "C_mean"}, {"time", "C_t_mean"}};

@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/interrupt.hpp"
+#include "common/text_file.hpp"
 #include "granular/analysis/run_analysis.hpp"
 #include "granular/runner.hpp"
 #include "granular/sweep/summary.hpp"
@@ -52,19 +53,12 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(ss.str());
 }
 
-void write_json_atomic(const fs::path& p, const nlohmann::json& j) {
-  const auto partial = p.string() + ".partial";
-  {
-    std::ofstream o(partial);
-    o << j.dump(2) << "\n";
-    if (!o) throw RunError(fmt::format("cannot write '{}'", partial));
-  }
-  fs::rename(partial, p);
-}
+void write_json_atomic(const fs::path& p, const nlohmann::json& j) { write_text_atomic(p, j.dump(2) + "\n"); }
 
 }  // namespace
 
-nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, bool* resumed, bool* skipped) {
+nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, bool* resumed, bool* skipped,
+                         const EngineTuning& tuning) {
   const fs::path dir = plan.out_dir / pt.name;
   const fs::path run = dir / "RUN.h5", result = dir / "result.json";
   if (skipped) *skipped = false;
@@ -84,6 +78,7 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
   RunOptions ro;
   ro.out_dir = dir;
   ro.quiet = true;
+  ro.tuning = tuning;
   double wall = 0;
   // wall time of earlier invocations (kept across resumes)
   const fs::path wall_file = dir / "wall_seconds";
@@ -145,7 +140,7 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
       if (i >= mine.size()) return;
       bool intr = false, res = false, skip = false;
       try {
-        run_point(plan, *mine[i], &intr, &res, &skip);
+        run_point(plan, *mine[i], &intr, &res, &skip, opt.tuning);
         std::lock_guard lock(m);
         if (intr) {
           out.interrupted = true;
