@@ -3,6 +3,11 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <functional>
 #include <string_view>
@@ -18,7 +23,13 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Quiet {  // HDF5 prints its own error stack unless told not to; we throw instead.
-  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  Quiet() {
+    // No library shutdown at exit: after a failed write (full disk) the file cannot be
+    // closed, and HDF5 1.10's exit handler then crashes closing it again. Every file is
+    // closed by its writer or reader before exit.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 void quiet_once() { static Quiet q; }
 
@@ -27,6 +38,23 @@ void check(herr_t s, const std::string& what) {
 }
 hid_t checked(hid_t h, const std::string& what) {
   if (h < 0) throw RunError("HDF5: " + what);
+  return h;
+}
+// Whether every component of `p` exists, as H5Lexists requires.
+bool path_exists(hid_t file, const std::string& p) {
+  std::size_t pos = 0;
+  while (true) {
+    const auto next = p.find('/', pos + 1);
+    const std::string cur = p.substr(0, next);
+    if (!cur.empty() && cur != "/" && H5Lexists(file, cur.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next;
+  }
+}
+
+// Reading: an object that exists but cannot be opened is a damaged input file.
+hid_t readable(hid_t h, const std::filesystem::path& file, const std::string& object) {
+  if (h < 0) throw InputError(fmt::format("'{}': cannot read '{}' (damaged file?)", file.string(), object));
   return h;
 }
 
@@ -71,18 +99,60 @@ void write_num_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t m
   H5Sclose(sp);
 }
 
+// Chunked storage with shuffle + deflate and the Fletcher32 checksum (last, so that it
+// covers the bytes on disk). Chunks of about 256 KiB (64 KiB for series, whose last,
+// partial chunk is rewritten at each append). H5P_DEFAULT (contiguous) for empty data.
+hid_t array_dcpl(const std::vector<hsize_t>& shape, std::size_t elem_bytes, bool unlimited) {
+  const hsize_t target = (unlimited ? 65536 : 262144) / elem_bytes;
+  std::vector<hsize_t> ch(shape.size());
+  for (std::size_t d = 0; d < shape.size(); ++d) {
+    if (shape[d] == 0 && !(unlimited && d == 0)) return H5P_DEFAULT;
+    ch[d] = std::max<hsize_t>(shape[d], 1);
+  }
+  if (ch.empty()) return H5P_DEFAULT;
+  for (std::size_t d = 0; d < ch.size(); ++d) {
+    hsize_t rest = 1;
+    for (std::size_t e = d + 1; e < ch.size(); ++e) rest *= ch[e];
+    const hsize_t c = std::max<hsize_t>(1, target / rest);
+    ch[d] = (unlimited && d == 0) ? c : std::min(ch[d], c);
+  }
+  hid_t p = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(p, static_cast<int>(ch.size()), ch.data());
+  H5Pset_shuffle(p);
+  H5Pset_deflate(p, 1);  // level 1: nearly all of level 6's gain (measured) at far less time
+  H5Pset_fletcher32(p);
+  return p;
+}
+void close_plist(hid_t p) {
+  if (p != H5P_DEFAULT) H5Pclose(p);
+}
+
+hid_t file_type(H5Store s) {
+  switch (s) {
+    case H5Store::F32: return H5T_IEEE_F32LE;
+    case H5Store::I64: return H5T_STD_I64LE;
+    case H5Store::F64: break;
+  }
+  return H5T_IEEE_F64LE;
+}
+
 }  // namespace
 
 // ---------------- H5Writer ----------------
 
-H5Writer::H5Writer(fs::path final_path) : final_(std::move(final_path)) {
+H5Writer::H5Writer(fs::path final_path, H5Mode mode) : final_(std::move(final_path)), mode_(mode) {
   quiet_once();
   partial_ = final_;
-  partial_ += ".partial";
+  if (mode_ == H5Mode::Replace) partial_ += ".partial";
   if (final_.has_parent_path()) {
     std::error_code ec;
     fs::create_directories(final_.parent_path(), ec);
     if (ec) throw InputError(fmt::format("cannot create directory '{}': {}", final_.parent_path().string(), ec.message()));
+  }
+  if (mode_ == H5Mode::Update && fs::exists(final_)) {
+    file_ = H5Fopen(final_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) throw InputError(fmt::format("cannot open '{}' for writing (not an HDF5 file?)", final_.string()));
+    return;
   }
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_LATEST);
@@ -154,9 +224,17 @@ void H5Writer::scale(const std::string& name, const std::vector<double>& values,
   const std::string path = absolute(name, "/");
   group(parent_of(path));
   hsize_t n = values.size();
+  if (reuse(path, {values.size()})) {
+    hid_t d = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+    if (n) check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write " + path);
+    H5Dclose(d);
+    return;
+  }
   hid_t sp = H5Screate_simple(1, &n, nullptr);
-  hid_t d = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  hid_t dcpl = array_dcpl({n}, sizeof(double), false);
+  hid_t d = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                     "create " + path);
+  close_plist(dcpl);
   if (n) check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write " + path);
   const std::string leaf = path.substr(path.rfind('/') + 1);
   check(H5DSset_scale(d, leaf.c_str()), "make scale " + path);
@@ -168,6 +246,7 @@ void H5Writer::scale(const std::string& name, const std::vector<double>& values,
 void H5Writer::dimension(const std::string& name, std::size_t size) {
   const std::string path = absolute(name, "/");
   group(parent_of(path));
+  if (reuse(path, {size})) return;
   hsize_t n = size;
   hid_t sp = H5Screate_simple(1, &n, nullptr);
   hid_t d = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F32BE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -184,21 +263,32 @@ void write_dataset(hid_t file, H5Writer& w, const std::string& name, const std::
                    const std::vector<std::string>& dims, const std::string& units,
                    const std::string& description, hid_t ftype, hid_t mtype,
                    const std::function<std::size_t(const std::string&)>& size_of,
-                   const std::function<void(hid_t)>& attach) {
+                   const std::function<void(hid_t)>& attach,
+                   const std::function<bool(const std::string&, const std::vector<std::size_t>&)>& reuse) {
   const std::string path = absolute(name, "/");
   w.group(parent_of(path));
   std::vector<hsize_t> shape;
+  std::vector<std::size_t> ushape;
   std::size_t total = 1;
   for (auto& dname : dims) {
     shape.push_back(size_of(absolute(dname, parent_of(path))));
+    ushape.push_back(shape.back());
     total *= shape.back();
   }
   if (total != data.size())
     throw std::logic_error(fmt::format("H5Writer: {} has {} values but its dimensions hold {}", path,
                                        data.size(), total));
+  if (reuse(path, ushape)) {  // same shape: overwrite in place
+    hid_t d = checked(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path);
+    if (!data.empty()) check(H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
+    H5Dclose(d);
+    return;
+  }
   hid_t sp = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(shape.size()), shape.data(), nullptr);
-  hid_t d = checked(H5Dcreate2(file, path.c_str(), ftype, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  hid_t dcpl = array_dcpl(shape, H5Tget_size(ftype), false);
+  hid_t d = checked(H5Dcreate2(file, path.c_str(), ftype, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                     "create " + path);
+  close_plist(dcpl);
   if (!data.empty()) check(H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   attach(d);
   describe(d, units, description);
@@ -216,10 +306,11 @@ std::size_t content_hash(const std::vector<double>& data) {
 
 void H5Writer::dataset(const std::string& name, const std::vector<double>& data,
                        const std::vector<std::string>& dims, const std::string& units,
-                       const std::string& description) {
-  write_dataset<double>(file_, *this, name, data, dims, units, description, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                       const std::string& description, H5Store store) {
+  write_dataset<double>(file_, *this, name, data, dims, units, description, file_type(store), H5T_NATIVE_DOUBLE,
                         [this](const std::string& p) { return dim_size(p); },
-                        [&](hid_t d) { attach(d, dims, name); });
+                        [&](hid_t d) { attach(d, dims, name); },
+                        [this](const std::string& p, const std::vector<std::size_t>& sh) { return reuse(p, sh); });
   if (data.size() >= kShareMin) written_.emplace(content_hash(data), absolute(name, "/"));
 }
 
@@ -250,12 +341,14 @@ void H5Writer::dataset(const std::string& name, const std::vector<std::int64_t>&
                        const std::string& description) {
   write_dataset<std::int64_t>(file_, *this, name, data, dims, units, description, H5T_STD_I64LE,
                               H5T_NATIVE_INT64, [this](const std::string& p) { return dim_size(p); },
-                              [&](hid_t d) { attach(d, dims, name); });
+                              [&](hid_t d) { attach(d, dims, name); },
+                              [this](const std::string& p, const std::vector<std::size_t>& sh) { return reuse(p, sh); });
 }
 
 void H5Writer::string_dataset(const std::string& name, const std::string& text, const std::string& description) {
   const std::string path = absolute(name, "/");
   group(parent_of(path));
+  if (exists(path)) H5Ldelete(file_, path.c_str(), H5P_DEFAULT);
   hid_t t = utf8_string_type();
   hid_t sp = H5Screate(H5S_SCALAR);
   hid_t d = checked(H5Dcreate2(file_, path.c_str(), t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
@@ -289,14 +382,195 @@ void H5Writer::attr(const std::string& object, const std::string& name, std::int
   H5Oclose(o);
 }
 
+bool H5Writer::exists(const std::string& p) const { return path_exists(file_, p); }
+
+void H5Writer::remove(const std::string& path) {
+  if (exists(path)) check(H5Ldelete(file_, path.c_str(), H5P_DEFAULT), "remove " + path);
+}
+
+void H5Writer::move(const std::string& from, const std::string& to) {
+  check(H5Lmove(file_, from.c_str(), file_, to.c_str(), H5P_DEFAULT, H5P_DEFAULT), "rename " + from + " to " + to);
+}
+
+bool H5Writer::reuse(const std::string& path, const std::vector<std::size_t>& shape) {
+  if (!exists(path)) return false;
+  hid_t d = H5Dopen2(file_, path.c_str(), H5P_DEFAULT);
+  bool same = false;
+  if (d >= 0) {
+    hid_t sp = H5Dget_space(d);
+    const int nd = H5Sget_simple_extent_ndims(sp);
+    std::vector<hsize_t> dims(std::max(nd, 0)), maxd(std::max(nd, 0));
+    if (nd > 0) H5Sget_simple_extent_dims(sp, dims.data(), maxd.data());
+    same = nd == static_cast<int>(shape.size());
+    for (int k = 0; same && k < nd; ++k) same = dims[k] == shape[k] && maxd[k] == dims[k];
+    H5Sclose(sp);
+    H5Dclose(d);
+  }
+  if (!same) check(H5Ldelete(file_, path.c_str(), H5P_DEFAULT), "replace " + path);
+  return same;
+}
+
+namespace {
+// Extend the unlimited first axis of `d` (rest: the fixed shape of one row) by `rows` and
+// write them.
+void extend_and_write(hid_t d, const std::string& path, const void* data, hid_t mtype, hsize_t rows,
+                      const std::vector<hsize_t>& rest) {
+  if (rows == 0) return;
+  hid_t sp = H5Dget_space(d);
+  std::vector<hsize_t> dims(rest.size() + 1);
+  H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
+  H5Sclose(sp);
+  const hsize_t at = dims[0];
+  dims[0] += rows;
+  check(H5Dset_extent(d, dims.data()), "extend " + path);
+  std::vector<hsize_t> start(dims.size(), 0), count(dims.size());
+  start[0] = at;
+  count[0] = rows;
+  for (std::size_t k = 0; k < rest.size(); ++k) count[k + 1] = rest[k];
+  hid_t fs = H5Dget_space(d);
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  hid_t ms = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+  const herr_t s = H5Dwrite(d, mtype, ms, fs, H5P_DEFAULT, data);
+  H5Sclose(ms);
+  H5Sclose(fs);
+  check(s, "append to " + path);
+}
+hid_t create_series(hid_t file, const std::string& path, hid_t ftype, const std::vector<hsize_t>& rest) {
+  std::vector<hsize_t> dims{0}, maxd{H5S_UNLIMITED};
+  for (auto r : rest) dims.push_back(r), maxd.push_back(r);
+  hid_t sp = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxd.data());
+  hid_t dcpl = array_dcpl(dims, H5Tget_size(ftype), true);
+  hid_t d = checked(H5Dcreate2(file, path.c_str(), ftype, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT), "create " + path);
+  close_plist(dcpl);
+  H5Sclose(sp);
+  return d;
+}
+}  // namespace
+
+void H5Writer::append_scale(const std::string& name, const std::vector<double>& values,
+                            const std::string& units, const std::string& description) {
+  const std::string path = absolute(name, "/");
+  group(parent_of(path));
+  hid_t d;
+  if (exists(path)) {
+    d = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+  } else {
+    d = create_series(file_, path, H5T_IEEE_F64LE, {});
+    const std::string leaf = path.substr(path.rfind('/') + 1);
+    check(H5DSset_scale(d, leaf.c_str()), "make scale " + path);
+    describe(d, units, description);
+  }
+  try {
+    extend_and_write(d, path, values.data(), H5T_NATIVE_DOUBLE, values.size(), {});
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
+  H5Dclose(d);
+}
+
+void H5Writer::append(const std::string& name, const std::vector<double>& data,
+                      const std::vector<std::string>& dims, const std::string& units,
+                      const std::string& description, H5Store store) {
+  if (dims.empty()) throw std::logic_error("H5Writer::append: " + name + " needs a series dimension");
+  const std::string path = absolute(name, "/");
+  group(parent_of(path));
+  std::vector<hsize_t> rest;
+  hsize_t per_row = 1;
+  for (std::size_t k = 1; k < dims.size(); ++k) {
+    rest.push_back(dim_size(absolute(dims[k], parent_of(path))));
+    per_row *= rest.back();
+  }
+  if (per_row == 0 ? !data.empty() : data.size() % per_row != 0)
+    throw std::logic_error(fmt::format("H5Writer: {} gets {} values, not whole rows of {}", path, data.size(), per_row));
+  hid_t d;
+  if (exists(path)) {
+    d = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+  } else {
+    d = create_series(file_, path, file_type(store), rest);
+    try {
+      attach(d, dims, name);
+    } catch (...) {
+      H5Dclose(d);
+      throw;
+    }
+    describe(d, units, description);
+  }
+  try {
+    extend_and_write(d, path, data.data(), H5T_NATIVE_DOUBLE, per_row ? data.size() / per_row : 0, rest);
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
+  H5Dclose(d);
+}
+
+namespace {
+struct SeriesVisit {
+  std::vector<std::pair<std::string, std::size_t>> out;
+};
+herr_t visit_series(hid_t g, const char* name, const H5L_info_t* /*info*/, void* data) {
+  hid_t o = H5Oopen(g, name, H5P_DEFAULT);
+  if (o < 0) return 0;
+  if (H5Iget_type(o) == H5I_DATASET) {
+    hid_t sp = H5Dget_space(o);
+    const int nd = H5Sget_simple_extent_ndims(sp);
+    if (nd >= 1) {
+      std::vector<hsize_t> dims(nd), maxd(nd);
+      H5Sget_simple_extent_dims(sp, dims.data(), maxd.data());
+      if (maxd[0] == H5S_UNLIMITED)
+        static_cast<SeriesVisit*>(data)->out.emplace_back("/" + std::string(name), dims[0]);
+    }
+    H5Sclose(sp);
+  }
+  H5Oclose(o);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::pair<std::string, std::size_t>> H5Writer::series_lengths() const {
+  SeriesVisit v;
+  check(H5Lvisit(file_, H5_INDEX_NAME, H5_ITER_INC, visit_series, &v), "list the series");
+  return v.out;
+}
+
+void H5Writer::truncate(const std::string& name, std::size_t rows) {
+  hid_t d = checked(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), "open " + name);
+  hid_t sp = H5Dget_space(d);
+  const int nd = H5Sget_simple_extent_ndims(sp);
+  std::vector<hsize_t> dims(std::max(nd, 1));
+  H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
+  H5Sclose(sp);
+  dims[0] = rows;
+  const herr_t s = H5Dset_extent(d, dims.data());
+  H5Dclose(d);
+  check(s, "truncate " + name);
+}
+
+void H5Writer::reserve(std::uint64_t bytes) {
+  void* handle = nullptr;
+  if (H5Fget_vfd_handle(file_, H5P_DEFAULT, &handle) < 0 || handle == nullptr) return;  // not a POSIX file
+  const int fd = *static_cast<int*>(handle);
+  struct stat st {};
+  if (fstat(fd, &st) != 0) return;
+  const int e = posix_fallocate(fd, st.st_size, static_cast<off_t>(bytes));
+  if (e == 0) return;
+  if (ftruncate(fd, st.st_size) != 0) {  // give back a partial extension; the file is as it was
+  }
+  throw RunError(fmt::format("no room for {} more bytes in '{}' ({})", bytes, partial_.string(), std::strerror(e)));
+}
+
 void H5Writer::flush() {
-  if (file_ >= 0) H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (file_ >= 0) check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush " + partial_.string());
 }
 
 void H5Writer::commit() {
   if (committed_) return;
   check(H5Fclose(file_), "close " + partial_.string());
   file_ = -1;
+  committed_ = true;
+  if (mode_ != H5Mode::Replace) return;  // the file itself was written
+  committed_ = false;
   std::error_code ec;
   fs::rename(partial_, final_, ec);
   if (ec) throw RunError(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
@@ -307,7 +581,7 @@ void H5Writer::commit() {
 
 H5Reader::H5Reader(const fs::path& path) : path_(path) {
   quiet_once();
-  if (!fs::exists(path)) throw InputError(fmt::format("no such file '{}'", path.string()));
+  if (std::error_code ec; !fs::exists(path, ec)) throw InputError(fmt::format("no such file '{}'", path.string()));
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file_ < 0) throw InputError(fmt::format("'{}' is not a readable HDF5 file", path.string()));
 }
@@ -316,22 +590,24 @@ H5Reader::~H5Reader() {
   if (file_ >= 0) H5Fclose(file_);
 }
 
-bool H5Reader::exists(const std::string& p) const {
-  // Check each component, as H5Lexists requires.
-  std::size_t pos = 0;
-  while (true) {
-    const auto next = p.find('/', pos + 1);
-    const std::string cur = p.substr(0, next);
-    if (!cur.empty() && cur != "/" && H5Lexists(file_, cur.c_str(), H5P_DEFAULT) <= 0) return false;
-    if (next == std::string::npos) return true;
-    pos = next;
-  }
-}
+bool H5Reader::exists(const std::string& p) const { return path_exists(file_, p); }
 
 namespace {
+bool is_numeric(hid_t d) {
+  hid_t t = H5Dget_type(d);
+  const H5T_class_t c = H5Tget_class(t);
+  H5Tclose(t);
+  return c == H5T_INTEGER || c == H5T_FLOAT;
+}
+// A numeric dataset that fails to read: its chunks fail the Fletcher32 checksum or do not
+// decompress (the file was damaged after it was written).
+std::string damaged(const fs::path& file, const std::string& name) {
+  return fmt::format("'{}': dataset '{}' is damaged: its data fail the checksum or cannot be decoded",
+                     file.string(), name);
+}
 hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
   if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
-  return checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
+  return readable(H5Dopen2(file, name.c_str(), H5P_DEFAULT), r.path(), name);
 }
 }  // namespace
 
@@ -352,7 +628,9 @@ std::vector<double> H5Reader::real(const std::string& name) const {
   hid_t d = open_dataset(file_, *this, name);
   std::vector<double> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
+  const bool numeric = is_numeric(d);
   H5Dclose(d);
+  if (s < 0 && numeric) throw InputError(damaged(path_, name));
   if (s < 0) throw InputError(fmt::format("'{}': dataset '{}' is not numeric", path_.string(), name));
   return v;
 }
@@ -363,7 +641,9 @@ std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
   hid_t d = open_dataset(file_, *this, name);
   std::vector<std::int64_t> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
+  const bool numeric = is_numeric(d);
   H5Dclose(d);
+  if (s < 0 && numeric) throw InputError(damaged(path_, name));
   if (s < 0) throw InputError(fmt::format("'{}': dataset '{}' is not integer", path_.string(), name));
   return v;
 }
@@ -386,14 +666,14 @@ std::string H5Reader::string(const std::string& name) const {
 }
 
 bool H5Reader::has_attr(const std::string& object, const std::string& name) const {
-  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), "open " + object);
+  hid_t o = readable(H5Oopen(file_, object.c_str(), H5P_DEFAULT), path_, object);
   const bool yes = H5Aexists(o, name.c_str()) > 0;
   H5Oclose(o);
   return yes;
 }
 
 std::string H5Reader::attr_string(const std::string& object, const std::string& name) const {
-  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), "open " + object);
+  hid_t o = readable(H5Oopen(file_, object.c_str(), H5P_DEFAULT), path_, object);
   if (H5Aexists(o, name.c_str()) <= 0) {
     H5Oclose(o);
     throw InputError(fmt::format("'{}': '{}' has no attribute '{}'", path_.string(), object, name));
@@ -411,7 +691,7 @@ std::string H5Reader::attr_string(const std::string& object, const std::string& 
 }
 
 double H5Reader::attr_real(const std::string& object, const std::string& name) const {
-  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), "open " + object);
+  hid_t o = readable(H5Oopen(file_, object.c_str(), H5P_DEFAULT), path_, object);
   if (H5Aexists(o, name.c_str()) <= 0) {
     H5Oclose(o);
     throw InputError(fmt::format("'{}': '{}' has no attribute '{}'", path_.string(), object, name));

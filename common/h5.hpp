@@ -10,6 +10,14 @@
 // A writer destroyed without commit() (an exception, SIGINT) closes the file and leaves it
 // as *.partial, so nothing half-written ever looks complete. Every dataset carries the
 // attributes `units` and `description` (and `long_name`, which xarray shows).
+//
+// Every array is stored chunked with shuffle + deflate and the Fletcher32 checksum, so a
+// damaged chunk fails to read (H5Reader names the dataset) instead of reading as values.
+//
+// H5Mode::Update keeps one file (a run file) open across its checkpoints, with no
+// *.partial: dataset()/scale() of an existing name with the same shape overwrite it in
+// place, and append()/append_scale() extend series along their first, unlimited axis,
+// so a checkpoint writes only what changed since the last one.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -18,9 +26,17 @@
 
 namespace lf {
 
+// How the values are stored on disk (memory is always double or int64).
+enum class H5Store { F64, F32, I64 };
+enum class H5Mode {
+  Replace,  // write DIR/NAME.partial, rename on commit()
+  Create,   // create (truncate) the file itself, keep it open for updates
+  Update,   // open an existing file read-write (Create if it does not exist)
+};
+
 class H5Writer {
  public:
-  explicit H5Writer(std::filesystem::path final_path);
+  explicit H5Writer(std::filesystem::path final_path, H5Mode mode = H5Mode::Replace);
   ~H5Writer();
   H5Writer(const H5Writer&) = delete;
   H5Writer& operator=(const H5Writer&) = delete;
@@ -35,10 +51,26 @@ class H5Writer {
   // above, in the same group path). For a scalar pass dims = {}.
   void dataset(const std::string& name, const std::vector<double>& data,
                const std::vector<std::string>& dims, const std::string& units,
-               const std::string& description);
+               const std::string& description, H5Store store = H5Store::F64);
   void dataset(const std::string& name, const std::vector<std::int64_t>& data,
                const std::vector<std::string>& dims, const std::string& units,
                const std::string& description);
+
+  // Series along an unlimited first axis. append_scale() extends the coordinate `name`
+  // (created on first use); append() extends a dataset whose first dimension is such a
+  // scale by data.size() / (product of the other dimensions) rows.
+  void append_scale(const std::string& name, const std::vector<double>& values,
+                    const std::string& units, const std::string& description);
+  void append(const std::string& name, const std::vector<double>& data,
+              const std::vector<std::string>& dims, const std::string& units,
+              const std::string& description, H5Store store = H5Store::F64);
+  // Every dataset with an unlimited first axis and its current length.
+  std::vector<std::pair<std::string, std::size_t>> series_lengths() const;
+  void truncate(const std::string& name, std::size_t rows);  // shrink a series
+
+  bool exists(const std::string& path) const;
+  void remove(const std::string& path);                        // unlink an object
+  void move(const std::string& from, const std::string& to);   // rename an object
   void string_dataset(const std::string& name, const std::string& text,
                       const std::string& description);
   // The path of a dataset of at least kShareMin doubles that dataset() wrote earlier in
@@ -54,6 +86,12 @@ class H5Writer {
   void attr(const std::string& object, const std::string& name, std::int64_t value);
 
   void group(const std::string& path);  // creates intermediate groups
+  // Make room for `bytes` more at the end of the file before writing them (allocated on
+  // disk, so the writes that follow cannot fail for want of space or by a file-size
+  // limit: a failed write in place would leave an unreadable file). Throws RunError,
+  // naming the file, when there is no such room; nothing is written then. The next
+  // flush() gives back what was not used.
+  void reserve(std::uint64_t bytes);
   void flush();
   // Close and atomically rename *.partial to the final name.
   void commit();
@@ -64,7 +102,11 @@ class H5Writer {
  private:
   std::size_t dim_size(const std::string& dim_path) const;
   void attach(std::int64_t dset, const std::vector<std::string>& dims, const std::string& name);
+  // In Update mode: true when `path` exists with this shape (then it is overwritten in
+  // place); an existing object of another shape is unlinked first.
+  bool reuse(const std::string& path, const std::vector<std::size_t>& shape);
   std::filesystem::path final_, partial_;
+  H5Mode mode_ = H5Mode::Replace;
   std::int64_t file_ = -1;
   bool committed_ = false;
   std::unordered_multimap<std::size_t, std::string> written_;  // content hash -> dataset
