@@ -26,6 +26,7 @@ struct GranularRunOptions {
   std::string scene_file;
   std::string out_dir;
   std::string resume;
+  std::string checkpoint = "latest";
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
   bool check = false;
@@ -43,12 +44,13 @@ void run(const GranularRunOptions& o) {
     if (!o.scene_file.empty() || !o.common.from.empty())
       throw InputError("--resume continues a stored run: give no scene file and no --from");
     const std::filesystem::path file(o.resume);
-    if (!std::filesystem::exists(file)) throw InputError(fmt::format("--resume: no file '{}'", o.resume));
+    if (std::error_code ec; !std::filesystem::exists(file, ec)) throw InputError(fmt::format("--resume: no file '{}'", o.resume));
     ro.out_dir = o.out_dir.empty() ? file.parent_path() : std::filesystem::path(o.out_dir);
     if (ro.out_dir.empty()) ro.out_dir = ".";
     ro.file_name = o.out_dir.empty() ? file.filename().string() : "RUN.h5";
     std::vector<std::string> sets = o.common.sets;
     if (o.seed) throw InputError("--resume: the seed is fixed by the stored run");
+    ro.checkpoint = o.checkpoint;
     res = granular::resume_run(file, ro, sets);
   } else {
     if (o.out_dir.empty()) throw InputError("granular run: --out DIR is required");
@@ -87,6 +89,10 @@ void register_granular_run(CLI::App& granular) {
       ->type_name("T");
   cmd->add_option("--resume", opts->resume, "continue the run stored in RUN.h5 (a checkpoint)")
       ->type_name("RUN.h5");
+  cmd->add_option("--checkpoint", opts->checkpoint,
+                  "with --resume: latest (default) or previous, the checkpoint before it (when the "
+                  "latest is damaged)")
+      ->type_name("WHICH");
   cmd->add_option("--seed", opts->seed, "seed (overrides run.seed)");
   cmd->add_flag("--check", opts->check,
                 "checking mode: overlaps, tunnelling and the energy balance verified (slower)");

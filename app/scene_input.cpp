@@ -21,7 +21,7 @@ Scene load_scene(const SceneSchema& schema, const std::string& file, const Commo
     return Scene::parse(schema, text, o.from + ":/scene", o.sets);
   }
   if (file.empty()) return Scene::defaults(schema, o.sets);
-  if (!std::filesystem::exists(file)) throw InputError(fmt::format("no such scene file '{}'", file));
+  if (std::error_code ec; !std::filesystem::exists(file, ec)) throw InputError(fmt::format("no such scene file '{}'", file));
   return Scene::load(schema, file, o.sets);
 }
 

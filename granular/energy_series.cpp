@@ -1,6 +1,7 @@
 #include "granular/energy_series.hpp"
 
 #include "common/h5.hpp"
+#include "granular/observers/h5_vectors.hpp"
 #include "granular/simulation.hpp"
 
 namespace lf::granular {
@@ -22,25 +23,39 @@ void EnergySeries::record(const Sample& s) {
 }
 
 void EnergySeries::write(H5Writer& out, const std::string& group) const {
-  out.scale(group + "/t", t, "sqrt(d/g)", "time");
+  out.append_scale(group + "/t", t, "sqrt(d/g)", "time");
   const std::vector<std::string> dims{group + "/t"};
-  out.dataset(group + "/kinetic", kinetic, dims, "m g d", "kinetic energy sum v^2/2");
-  out.dataset(group + "/potential", potential, dims, "m g d", "potential energy sum g z");
-  out.dataset(group + "/floor_work", floor_work, dims, "m g d", "work done by the floor so far");
-  out.dataset(group + "/dissipated", dissipated, dims, "m g d", "energy dissipated so far");
-  out.dataset(group + "/temperature", temperature, dims, "m g d",
-              "kinetic temperature (1/3N) sum |v - <v>|^2");
+  out.append(group + "/kinetic", kinetic, dims, "m g d", "kinetic energy sum v^2/2");
+  out.append(group + "/potential", potential, dims, "m g d", "potential energy sum g z");
+  out.append(group + "/floor_work", floor_work, dims, "m g d", "work done by the floor so far");
+  out.append(group + "/dissipated", dissipated, dims, "m g d", "energy dissipated so far");
+  out.append(group + "/temperature", temperature, dims, "m g d",
+             "kinetic temperature (1/3N) sum |v - <v>|^2");
 }
 
-void EnergySeries::save(H5Writer& out, const std::string& group) const { write(out, group); }
+void EnergySeries::flush(H5Writer& out, const std::string& group) {
+  write(out, group);
+  for (auto* v : {&t, &kinetic, &potential, &floor_work, &dissipated, &temperature}) v->clear();
+}
+
+// The samples not yet flushed (none when the runner saves right after a flush).
+void EnergySeries::save(H5Writer& out, const std::string& group) const {
+  out.group(group);
+  obs_io::put(out, group, "t", t);
+  obs_io::put(out, group, "kinetic", kinetic);
+  obs_io::put(out, group, "potential", potential);
+  obs_io::put(out, group, "floor_work", floor_work);
+  obs_io::put(out, group, "dissipated", dissipated);
+  obs_io::put(out, group, "temperature", temperature);
+}
 
 void EnergySeries::restore(const H5Reader& in, const std::string& group) {
-  t = in.real(group + "/t");
-  kinetic = in.real(group + "/kinetic");
-  potential = in.real(group + "/potential");
-  floor_work = in.real(group + "/floor_work");
-  dissipated = in.real(group + "/dissipated");
-  temperature = in.real(group + "/temperature");
+  t = obs_io::get(in, group, "t");
+  kinetic = obs_io::get(in, group, "kinetic");
+  potential = obs_io::get(in, group, "potential");
+  floor_work = obs_io::get(in, group, "floor_work");
+  dissipated = obs_io::get(in, group, "dissipated");
+  temperature = obs_io::get(in, group, "temperature");
 }
 
 }  // namespace lf::granular

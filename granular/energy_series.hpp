@@ -1,6 +1,7 @@
 #pragma once
 // The energy series of a run (kinetic, potential, floor work, dissipated) every
-// run.energy_dt: the observer `granular run` always attaches; results under /energy.
+// run.energy_dt: the observer `granular run` always attaches; results under /energy,
+// appended at each flush() (the vectors then hold the samples since the last flush).
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ class EnergySeries final : public Observer {
   void on_start(const RunInfo& info, const Sample& s) override;
   void on_sample(const Sample& s) override;
   void write(H5Writer& out, const std::string& group) const override;
+  void flush(H5Writer& out, const std::string& group) override;
   void save(H5Writer& out, const std::string& group) const override;
   void restore(const H5Reader& in, const std::string& group) override;
 

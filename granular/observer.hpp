@@ -11,6 +11,10 @@
 //                                 for diagnostics, not for fields)
 //   on_finish(s)                  once, at the end of the run (s: the state at the end)
 //   write(out, group)             results into RUN.h5 under `group` (= "/" + name())
+//   flush(out, group)             at each checkpoint and at the end: write() into the run
+//                                 file, which stays open; series observers append only
+//                                 the rows measured since the last flush and then forget
+//                                 them, so memory does not grow with the run's length
 //   save(out, group) / restore()  the observer's own accumulators into / out of a
 //                                 checkpoint, so that a resumed run gives the same output
 //
@@ -84,6 +88,8 @@ class Observer {
   virtual void on_finish(const Sample& /*s*/) {}
 
   virtual void write(H5Writer& /*out*/, const std::string& /*group*/) const {}
+  // Default: write() everything again (fine for observers that hold little).
+  virtual void flush(H5Writer& out, const std::string& group) { write(out, group); }
   virtual void save(H5Writer& /*out*/, const std::string& /*group*/) const {}
   virtual void restore(const H5Reader& /*in*/, const std::string& /*group*/) {}
 };

@@ -4,12 +4,18 @@
 // caller's, run with a checkpoint every run.checkpoint_every time units and on
 // SIGINT/SIGTERM, write OUT_DIR/RUN.h5 and return the JSON summary.
 //
-// RUN.h5 is rewritten atomically (*.partial + rename) at each checkpoint and at the end:
+// RUN.h5 stays open for the run; each checkpoint (and the end) appends what the
+// observers measured since the last one and writes the engine state, so its cost does
+// not grow with the run's length:
 //   /scene (resolved TOML), root attributes (provenance, "complete" = 0 or 1, "t"),
 //   /events (counts by kind), /energy (series: t, kinetic, potential, floor_work,
 //   dissipated), /final (state synchronised to the end: x y z vx vy vz, floor),
-//   /checkpoint (the whole engine state), /<observer name> (each observer's write()),
-//   /checkpoint/observers/<name> (each observer's save()).
+//   /<observer name> (each observer's flush(): series appended, fields overwritten),
+//   /checkpoint (the whole engine state, format_version 2; /checkpoint/observers/<name>
+//   each observer's save(); series_rows: each series' length at the checkpoint) and
+//   /checkpoint_previous (the one before it).
+// Every dataset carries the Fletcher32 checksum: a damaged checkpoint is refused on
+// resume (InputError naming file and dataset), with word of an earlier good one.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -30,6 +36,7 @@ struct RunOptions {
   bool quiet = true;               // no progress line
   bool check = false;              // force the checking mode on (else run.check)
   bool standard_observers = true;  // attach make_standard_observers(scene)
+  std::string checkpoint = "latest";  // resume_run: "latest" or "previous"
 };
 
 struct RunResult {

@@ -81,6 +81,9 @@ SceneSchema build() {
          "bin edge of the short-time window fields (coarser than field_bin keeps RUN.h5 small)");
   s.real("observe.block_dt", 50.0, 1e-3, 1e12, "sqrt(d/g)",
          "length of the blocks of the block-averaged v_z field (errors of C)");
+  s.choice("observe.mean_precision", "float32", {"float32", "float64"},
+           "storage of the mean velocities and densities of the column and window series "
+           "(float32: 7 digits, half the bytes; counts are always integers)");
   s.boolean("observe.fields", true, "attach the coarse-grained (x, z) fields observer");
   s.boolean("observe.columns", true, "attach the column series observer n(x, t), v_z(x, t)");
   s.boolean("observe.com", true, "attach the centre-of-mass / kinetic-energy observer");

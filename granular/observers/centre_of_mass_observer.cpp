@@ -28,11 +28,16 @@ void CentreOfMassObserver::record(const Sample& s) {
 
 void CentreOfMassObserver::write(H5Writer& out, const std::string& g) const {
   out.group(g);
-  out.scale(g + "/t", t_, "sqrt(d/g)", "sample time");
-  out.dataset(g + "/z_cm", z_, {"t"}, "d", "centre-of-mass height (lab frame)");
-  out.dataset(g + "/z_cm_floor", zf_, {"t"}, "d", "centre-of-mass height above the floor");
-  out.dataset(g + "/kinetic", ek_, {"t"}, "m g d", "total kinetic energy sum |v|^2 / 2");
+  out.append_scale(g + "/t", t_, "sqrt(d/g)", "sample time");
+  out.append(g + "/z_cm", z_, {"t"}, "d", "centre-of-mass height (lab frame)");
+  out.append(g + "/z_cm_floor", zf_, {"t"}, "d", "centre-of-mass height above the floor");
+  out.append(g + "/kinetic", ek_, {"t"}, "m g d", "total kinetic energy sum |v|^2 / 2");
   out.attr(g, "sample_dt", dt_);
+}
+
+void CentreOfMassObserver::flush(H5Writer& out, const std::string& g) {
+  write(out, g);
+  for (auto* v : {&t_, &z_, &zf_, &ek_}) v->clear();
 }
 
 void CentreOfMassObserver::save(H5Writer& out, const std::string& g) const {

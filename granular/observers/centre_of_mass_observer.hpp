@@ -2,6 +2,7 @@
 // Centre-of-mass height and kinetic energy every observe.sample_dt, from t = 0 (the
 // low-frequency oscillations of Sec. sec:ConvectionTransient are read off z_cm(t)):
 // z_cm (lab frame), z_cm - z_f (above the floor), kinetic energy sum |v|^2 / 2 (m = 1).
+// Appended to the run file at each flush(); the accessors hold the samples since then.
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ class CentreOfMassObserver : public Observer {
   void on_start(const RunInfo& info, const Sample& s) override;
   void on_sample(const Sample& s) override;
   void write(H5Writer& out, const std::string& group) const override;
+  void flush(H5Writer& out, const std::string& group) override;
   void save(H5Writer& out, const std::string& group) const override;
   void restore(const H5Reader& in, const std::string& group) override;
 

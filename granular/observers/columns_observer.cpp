@@ -14,6 +14,7 @@ ColumnsObserver::Config ColumnsObserver::Config::from_scene(const Scene& s) {
   c.column_dt = s.real("observe.column_dt");
   c.column_dx = s.real("observe.column_dx");
   c.transient = s.real("observe.transient");
+  c.mean_store = mean_store_from_scene(s);
   return c;
 }
 
@@ -49,14 +50,21 @@ void ColumnsObserver::write(H5Writer& out, const std::string& g) const {
   std::vector<double> x(nx_);
   for (std::size_t j = 0; j < nx_; ++j) x[j] = (static_cast<double>(j) + 0.5) * dx_;
   out.group(g);
-  out.scale(g + "/t", t_, "sqrt(d/g)", "sample time");
+  out.append_scale(g + "/t", t_, "sqrt(d/g)", "sample time");
   out.scale(g + "/x", x, "d", "column centre x_j = (j + 1/2) dx");
-  out.dataset(g + "/n", n_, {"t", "x"}, "1", "number of particles in the column");
-  out.dataset(g + "/vz", vz_, {"t", "x"}, "sqrt(g d)",
-              "mean vertical velocity of the particles in the column (0: empty)");
+  out.append(g + "/n", n_, {"t", "x"}, "1", "number of particles in the column", H5Store::I64);
+  out.append(g + "/vz", vz_, {"t", "x"}, "sqrt(g d)",
+             "mean vertical velocity of the particles in the column (0: empty)", cfg_.mean_store);
   out.attr(g, "column_dt", cfg_.column_dt);
   out.attr(g, "column_dx", dx_);
   out.attr(g, "transient", cfg_.transient);
+}
+
+void ColumnsObserver::flush(H5Writer& out, const std::string& g) {
+  write(out, g);
+  t_.clear();
+  n_.clear();
+  vz_.clear();
 }
 
 void ColumnsObserver::save(H5Writer& out, const std::string& g) const {

@@ -4,9 +4,12 @@
 // (all heights, all y), the number of particles n(x_j, t) in each column and the mean
 // vertical velocity v_z(x_j, t) of the particles in it (0 in an empty column). Column
 // centres x_j = (j + 1/2) dx. Samples before observe.transient are ignored.
+// The series are appended to the run file at each flush() and then dropped from memory:
+// times(), counts() and vz() hold the samples since the last flush.
 #include <string>
 #include <vector>
 
+#include "common/h5.hpp"
 #include "common/scene.hpp"
 #include "granular/observer.hpp"
 
@@ -18,6 +21,8 @@ class ColumnsObserver : public Observer {
     double column_dt = 0.02;
     double column_dx = 1.0;
     double transient = 10.0;
+    // storage of the mean v_z (observe.mean_precision; float64 here keeps unit checks exact)
+    H5Store mean_store = H5Store::F64;
     static Config from_scene(const Scene& scene);
   };
   explicit ColumnsObserver(Config c) : cfg_(c) {}
@@ -27,6 +32,7 @@ class ColumnsObserver : public Observer {
   void on_start(const RunInfo& info, const Sample& s) override;
   void on_sample(const Sample& s) override;
   void write(H5Writer& out, const std::string& group) const override;
+  void flush(H5Writer& out, const std::string& group) override;
   void save(H5Writer& out, const std::string& group) const override;
   void restore(const H5Reader& in, const std::string& group) override;
 

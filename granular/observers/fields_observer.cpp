@@ -19,6 +19,7 @@ FieldsObserver::Config FieldsObserver::Config::from_scene(const Scene& s) {
   c.window_bin = s.real("observe.window_bin");
   c.block_dt = s.real("observe.block_dt");
   c.transient = s.real("observe.transient");
+  c.mean_store = mean_store_from_scene(s);
   return c;
 }
 
@@ -176,7 +177,7 @@ void FieldsObserver::write(H5Writer& out, const std::string& g) const {
   out.dataset(g + "/vz", mean_vz(), {"z", "x"}, "sqrt(g d)", "time-averaged v_z");
   out.dataset(g + "/T", temperature(), {"z", "x"}, "m g d",
               "granular temperature, 3T = <v^2> - <v>^2 per bin");
-  out.dataset(g + "/count", cnt_, {"z", "x"}, "1", "particle-samples accumulated per bin");
+  out.dataset(g + "/count", cnt_, {"z", "x"}, "1", "particle-samples accumulated per bin", H5Store::I64);
   out.attr(g, "samples", static_cast<std::int64_t>(samples_));
   out.attr(g, "sample_dt", cfg_.sample_dt);
   out.attr(g, "transient", cfg_.transient);
@@ -184,27 +185,34 @@ void FieldsObserver::write(H5Writer& out, const std::string& g) const {
   out.attr(g, "bin_z", grid_.dz);
   out.attr(g, "ly", ly_);
   out.attr(g, "overflow", overflow_);
-  // short-time windows
-  const std::size_t nw = win_samples_.size();
-  out.scale(g + "/window_t", win_t_, "sqrt(d/g)", "centre time of the window");
+  // short-time windows (appended)
+  const H5Store ms = cfg_.mean_store;
+  out.append_scale(g + "/window_t", win_t_, "sqrt(d/g)", "centre time of the window");
   out.scale(g + "/wx", centres(wgrid_.nx, wgrid_.dx), "d", "window-grid bin centre along x");
   out.scale(g + "/wz", centres(wgrid_.nz, wgrid_.dz), "d", "window-grid bin centre above the floor");
-  out.dataset(g + "/window_samples", win_samples_, {"window_t"}, "1", "samples in the window");
+  out.append(g + "/window_samples", win_samples_, {"window_t"}, "1", "samples in the window", H5Store::I64);
   const std::vector<std::string> wd{"window_t", "wz", "wx"};
-  (void)nw;
-  out.dataset(g + "/window_n", win_n_, wd, "1", "mean particles per bin in the window");
-  out.dataset(g + "/window_vx", win_vx_, wd, "sqrt(g d)", "window-averaged v_x (0: empty bin)");
-  out.dataset(g + "/window_vz", win_vz_, wd, "sqrt(g d)", "window-averaged v_z (0: empty bin)");
-  out.dataset(g + "/window_count", win_cnt_, wd, "1", "particle-samples in the bin and window");
+  out.append(g + "/window_n", win_n_, wd, "1", "mean particles per bin in the window", ms);
+  out.append(g + "/window_vx", win_vx_, wd, "sqrt(g d)", "window-averaged v_x (0: empty bin)", ms);
+  out.append(g + "/window_vz", win_vz_, wd, "sqrt(g d)", "window-averaged v_z (0: empty bin)", ms);
+  out.append(g + "/window_count", win_cnt_, wd, "1", "particle-samples in the bin and window", H5Store::I64);
   out.attr(g, "window_duration", window_len_);
   out.attr(g, "window_periods", static_cast<std::int64_t>(cfg_.window_periods));
-  // blocks
-  out.scale(g + "/block_t", blk_t_, "sqrt(d/g)", "centre time of the block");
-  out.dataset(g + "/block_samples", blk_samples_, {"block_t"}, "1", "samples in the block");
-  out.dataset(g + "/block_vz", blk_vz_, {"block_t", "z", "x"}, "sqrt(g d)", "block-averaged v_z");
-  out.dataset(g + "/block_count", blk_cnt_, {"block_t", "z", "x"}, "1",
-              "particle-samples in the bin and block");
+  // blocks (appended)
+  out.append_scale(g + "/block_t", blk_t_, "sqrt(d/g)", "centre time of the block");
+  out.append(g + "/block_samples", blk_samples_, {"block_t"}, "1", "samples in the block", H5Store::I64);
+  out.append(g + "/block_vz", blk_vz_, {"block_t", "z", "x"}, "sqrt(g d)", "block-averaged v_z");
+  out.append(g + "/block_count", blk_cnt_, {"block_t", "z", "x"}, "1",
+             "particle-samples in the bin and block", H5Store::I64);
   out.attr(g, "block_dt", cfg_.block_dt);
+}
+
+void FieldsObserver::flush(H5Writer& out, const std::string& g) {
+  write(out, g);
+  windows_flushed_ += win_samples_.size();
+  for (auto* v : {&win_t_, &win_samples_, &win_n_, &win_vx_, &win_vz_, &win_cnt_, &blk_t_, &blk_samples_,
+                  &blk_vz_, &blk_cnt_})
+    v->clear();
 }
 
 void FieldsObserver::save(H5Writer& out, const std::string& g) const {
@@ -217,7 +225,7 @@ void FieldsObserver::save(H5Writer& out, const std::string& g) const {
   put(out, g, "counters",
       std::vector<double>{static_cast<double>(samples_), overflow_, static_cast<double>(cur_win_),
                           static_cast<double>(cur_win_samples_), static_cast<double>(cur_blk_),
-                          static_cast<double>(cur_blk_samples_)});
+                          static_cast<double>(cur_blk_samples_), static_cast<double>(windows_flushed_)});
   put(out, g, "cnt", cnt_);
   put(out, g, "svx", svx_);
   put(out, g, "svy", svy_);
@@ -250,12 +258,14 @@ void FieldsObserver::restore(const H5Reader& in, const std::string& g) {
   ly_ = geo[8];
   window_len_ = geo[9];
   const auto c = get(in, g, "counters");
+  if (c.size() < 6) throw InputError("fields observer: bad checkpoint in " + in.path().string());
   samples_ = static_cast<std::size_t>(c[0]);
   overflow_ = c[1];
   cur_win_ = static_cast<std::int64_t>(c[2]);
   cur_win_samples_ = static_cast<std::size_t>(c[3]);
   cur_blk_ = static_cast<std::int64_t>(c[4]);
   cur_blk_samples_ = static_cast<std::size_t>(c[5]);
+  windows_flushed_ = c.size() > 6 ? static_cast<std::size_t>(c[6]) : 0;
   cnt_ = get(in, g, "cnt");
   svx_ = get(in, g, "svx");
   svy_ = get(in, g, "svy");

@@ -9,10 +9,13 @@
 //    coarser grid observe.window_bin, stored as a time series (velocity correlation F_v);
 //  * the v_z field averaged over blocks of observe.block_dt (errors of C by blocks).
 // Samples before observe.transient are ignored. HDF5 layout: see docs/observables.md.
+// Windows and blocks are appended to the run file at each flush() and then dropped from
+// memory (windows() counts all of them); the time-averaged fields are overwritten.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "common/h5.hpp"
 #include "common/scene.hpp"
 #include "granular/observer.hpp"
 
@@ -28,6 +31,8 @@ class FieldsObserver : public Observer {
     double window_bin = 2.0;
     double block_dt = 50.0;
     double transient = 10.0;
+    // storage of the window means (observe.mean_precision; float64 keeps unit checks exact)
+    H5Store mean_store = H5Store::F64;
     static Config from_scene(const Scene& scene);
   };
   explicit FieldsObserver(Config c) : cfg_(c) {}
@@ -37,6 +42,7 @@ class FieldsObserver : public Observer {
   void on_start(const RunInfo& info, const Sample& s) override;
   void on_sample(const Sample& s) override;
   void write(H5Writer& out, const std::string& group) const override;
+  void flush(H5Writer& out, const std::string& group) override;
   void save(H5Writer& out, const std::string& group) const override;
   void restore(const H5Reader& in, const std::string& group) override;
 
@@ -49,7 +55,7 @@ class FieldsObserver : public Observer {
   const Grid& grid() const { return grid_; }
   const Grid& window_grid() const { return wgrid_; }
   std::size_t samples() const { return samples_; }
-  std::size_t windows() const { return win_samples_.size(); }
+  std::size_t windows() const { return windows_flushed_ + win_samples_.size(); }
   double window_duration() const { return window_len_; }
   // Time-averaged fields, row-major [z][x] (what write() stores).
   std::vector<double> density() const;
@@ -74,7 +80,8 @@ class FieldsObserver : public Observer {
   std::int64_t cur_win_ = -1;
   std::size_t cur_win_samples_ = 0;
   std::vector<double> wcnt_, wsvx_, wsvz_;
-  std::vector<double> win_t_, win_samples_, win_n_, win_vx_, win_vz_, win_cnt_;
+  std::vector<double> win_t_, win_samples_, win_n_, win_vx_, win_vz_, win_cnt_;  // since the last flush
+  std::size_t windows_flushed_ = 0;
   // current block and the stored ones
   std::int64_t cur_blk_ = -1;
   std::size_t cur_blk_samples_ = 0;

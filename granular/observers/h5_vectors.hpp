@@ -8,6 +8,16 @@
 #include <vector>
 
 #include "common/h5.hpp"
+#include "common/scene.hpp"
+
+namespace lf::granular {
+// observe.mean_precision: how mean velocities and densities of the series are stored.
+// float32 keeps 7 digits (far below the sampling noise of a mean over a few dozen
+// spheres) and halves the series' bytes; counts are always integers.
+inline H5Store mean_store_from_scene(const Scene& s) {
+  return s.str("observe.mean_precision") == "float32" ? H5Store::F32 : H5Store::F64;
+}
+}  // namespace lf::granular
 
 namespace lf::granular::obs_io {
 
@@ -35,6 +45,18 @@ inline void put(H5Writer& out, const std::string& group, const std::string& name
 inline std::vector<double> get(const H5Reader& in, const std::string& group, const std::string& name) {
   const std::string p = group + "/" + name;
   return in.has_attr(p, "same_as") ? in.real(in.attr_string(p, "same_as")) : in.real(p);
+}
+// The comma-separated names of a checkpoint's `names` attribute.
+inline std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const auto c = text.find(',', pos);
+    out.push_back(text.substr(pos, c == std::string::npos ? std::string::npos : c - pos));
+    if (c == std::string::npos) break;
+    pos = c + 1;
+  }
+  return out;
 }
 inline double get1(const H5Reader& in, const std::string& group, const std::string& name) {
   const auto v = in.real(group + "/" + name);

@@ -77,14 +77,14 @@ std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double
 }
 
 Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>& sets) {
-  if (!std::filesystem::exists(file)) throw InputError(fmt::format("no such sweep file '{}'", file.string()));
+  if (std::error_code ec; !std::filesystem::exists(file, ec)) throw InputError(fmt::format("no such sweep file '{}'", file.string()));
   const Scene s = Scene::load(sweep_schema(), file, sets);
   Plan p;
   p.sweep_file = file;
   const std::string sc = s.str("sweep.scene");
   if (sc.empty()) throw InputError(fmt::format("{}: sweep.scene (the base granular scene file) is required", file.string()));
   p.base_scene_file = std::filesystem::path(sc).is_absolute() ? std::filesystem::path(sc) : file.parent_path() / sc;
-  if (!std::filesystem::exists(p.base_scene_file))
+  if (std::error_code ec; !std::filesystem::exists(p.base_scene_file, ec))
     throw InputError(fmt::format("{}: sweep.scene = '{}': no such file '{}'", file.string(), sc,
                                  p.base_scene_file.string()));
   p.base_scene_text = read_text(p.base_scene_file);

@@ -114,14 +114,17 @@ else
 fi
 "$LF" granular run "$SCENE" "${BIG[@]}" --duration 40 --out "$W/sigwhole"
 compare "$W/sigwhole/RUN.h5" "$W/sig/RUN.h5" || fail "run resumed after SIGINT differs"
-# the checkpoint names the long output series instead of holding a second copy
+# the checkpoint holds no copy of the long output series (they are appended to the run
+# file), only their lengths at the checkpoint
 $PY - "$W/sigwhole/RUN.h5" <<'PYEOF' || fail "checkpoint stores the column series twice"
 import sys, h5py, numpy as np
 f = h5py.File(sys.argv[1], "r")
 c = f["checkpoint/observers/columns/n"]
-assert c.attrs.get("same_as") == "/columns/n" and c.size == 1, dict(c.attrs)
+assert c.size == 0, c.shape
+rows = dict(zip(f["checkpoint/series_rows"].attrs["names"].split(","), f["checkpoint/series_rows"][()]))
+assert rows["/columns/n"] == f["columns/n"].shape[0] > 0, rows
 PYEOF
-# and a resume from such a checkpoint: stop at 20, resume to 40, identical
+# and a resume from a mid-run checkpoint: stop at 20, resume to 40, identical
 "$LF" granular run "$SCENE" "${BIG[@]}" --duration 20 --out "$W/half"
 "$LF" granular run --resume "$W/half/RUN.h5" --duration 40 --quiet
 compare "$W/sigwhole/RUN.h5" "$W/half/RUN.h5" || fail "run resumed from a same_as checkpoint differs"
