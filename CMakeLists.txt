@@ -14,6 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(LF_WITH_MPI "Build the MPI sweep driver" ON)
 option(LF_WITH_BENCH "Build the Google Benchmark programs" ON)
+option(LF_WITH_FUZZ "Build the libFuzzer targets (clang; `make fuzz`)" OFF)
 
 # ---- dependencies: Debian packages only (scripts/install-deps.sh installs them) ----
 find_package(PkgConfig REQUIRED)

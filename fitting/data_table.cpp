@@ -130,7 +130,7 @@ const std::vector<std::string>& sweep_summary_columns() {
 }
 
 DataTable DataTable::load(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path))
+  if (std::error_code ec; !std::filesystem::exists(path, ec))
     throw InputError("data file '" + path.string() + "' does not exist");
   if (is_hdf5(path)) return from_hdf5(path);
   std::ifstream f(path);

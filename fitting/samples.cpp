@@ -15,10 +15,10 @@ SampleSpec parse_sample_spec(const std::string& spec) {
   for (auto pos = spec.rfind(':'); pos != std::string::npos && pos > 0;
        pos = spec.rfind(':', pos - 1)) {
     const std::string f = spec.substr(0, pos);
-    if (std::filesystem::is_regular_file(f)) return {f, spec.substr(pos + 1)};
+    if (std::error_code ec; std::filesystem::is_regular_file(f, ec)) return {f, spec.substr(pos + 1)};
     if (pos == 0) break;
   }
-  if (std::filesystem::is_regular_file(spec)) return {spec, ""};
+  if (std::error_code ec; std::filesystem::is_regular_file(spec, ec)) return {spec, ""};  // a name too long is no file
   throw InputError("samples '" + spec + "': no such file (expected FILE.h5:DATASET or "
                    "FILE.csv[:COLUMN])");
 }

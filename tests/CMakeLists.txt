@@ -38,3 +38,6 @@ foreach(t ${cli_tests})
   add_test(NAME cli_${tn} COMMAND bash ${t} $<TARGET_FILE:leidenfrost> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_${tn} PROPERTIES LABELS fast TIMEOUT 300)
 endforeach()
+
+# Fuzz targets (tests/fuzz/): replay and smoke tests here, libFuzzer binaries under `make fuzz`.
+add_subdirectory(fuzz)

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# fuzz.sh FUZZ_BUILD_DIR PATH/TO/leidenfrost RUNS: each libFuzzer target for RUNS inputs on
+# its seed corpus (grown in FUZZ_BUILD_DIR/corpus); crash inputs go to
+# FUZZ_BUILD_DIR/fuzz-logs/crash-*; one summary line per target (executions, coverage).
+set -uo pipefail
+B=$1 LF=$2 RUNS=$3
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
+L=$B/fuzz-logs
+mkdir -p "$L"
+[[ -d $B/corpus ]] || bash "$SRC/tests/fuzz/corpus.sh" "$B/corpus" "$SRC" "$LF"
+status=0
+for t in scene fit_csv plans h5; do
+  max_len=4096
+  [[ $t == h5 ]] && max_len=600000
+  start=$(date +%s)
+  (cd "$L" && "$B/bin/fuzz_$t" -runs="$RUNS" -max_len=$max_len -rss_limit_mb=4096 -print_final_stats=1 \
+     -artifact_prefix="$L/crash-$t-" "$B/corpus/$t" "$SRC/tests/fuzz/regressions/$t") > "$L/$t.log" 2>&1
+  rc=$?
+  end=$(date +%s)
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$L/$t.log" | grep -o '[0-9]*$')
+  cov=$(grep -o 'cov: [0-9]*' "$L/$t.log" | tail -1)
+  ft=$(grep -o 'ft: [0-9]*' "$L/$t.log" | tail -1)
+  echo "$t: rc=$rc executions=${execs:-?} ${cov:-cov: ?} ${ft:-ft: ?} seconds=$((end - start))" | tee -a "$L/summary.txt"
+  [[ $rc -eq 0 ]] || status=1
+done
+exit $status

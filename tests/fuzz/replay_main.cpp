@@ -1,0 +1,83 @@
+// A driver for the fuzz targets without libFuzzer (the GCC build): every input file
+// (or every file of an input directory) is run once, so the crash inputs under
+// tests/fuzz/regressions/ are regression tests; with --seconds S it then mutates the
+// inputs (bit flips, byte edits, insertions, deletions, splices; a fixed seed) for S
+// seconds, a smoke run of the target. A crash aborts the process; ctest reports it.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+namespace {
+
+std::vector<std::uint8_t> slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+void mutate(std::vector<std::uint8_t>& v, const std::vector<std::vector<std::uint8_t>>& all, std::mt19937_64& g) {
+  const int edits = 1 + static_cast<int>(g() % 4);
+  for (int e = 0; e < edits; ++e) {
+    const std::size_t at = v.empty() ? 0 : g() % v.size();
+    switch (g() % 6) {
+      case 0: if (!v.empty()) v[at] ^= static_cast<std::uint8_t>(1u << (g() % 8)); break;
+      case 1: if (!v.empty()) v[at] = static_cast<std::uint8_t>(g()); break;
+      case 2: v.insert(v.begin() + static_cast<std::ptrdiff_t>(at), static_cast<std::uint8_t>(g())); break;
+      case 3: if (!v.empty()) v.erase(v.begin() + static_cast<std::ptrdiff_t>(at)); break;
+      case 4: {  // a digit or punctuation, the text readers' interesting bytes
+        static const char pool[] = "0123456789-+.eE=[]\"'#,:\n\0 infa";
+        if (!v.empty()) v[at] = static_cast<std::uint8_t>(pool[g() % (sizeof(pool) - 1)]);
+        break;
+      }
+      default: {  // splice a piece of another input
+        const auto& o = all[g() % all.size()];
+        if (o.empty()) break;
+        const std::size_t from = g() % o.size(), len = 1 + g() % std::min<std::size_t>(64, o.size() - from);
+        v.insert(v.begin() + static_cast<std::ptrdiff_t>(at), o.begin() + static_cast<std::ptrdiff_t>(from),
+                 o.begin() + static_cast<std::ptrdiff_t>(from + len));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double seconds = 0;
+  std::vector<std::vector<std::uint8_t>> inputs;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--seconds" && a + 1 < argc) {
+      seconds = std::stod(argv[++a]);
+      continue;
+    }
+    const std::filesystem::path p(arg);
+    if (std::filesystem::is_directory(p)) {
+      for (const auto& e : std::filesystem::recursive_directory_iterator(p))
+        if (e.is_regular_file()) inputs.push_back(slurp(e.path()));
+    } else if (std::filesystem::is_regular_file(p)) {
+      inputs.push_back(slurp(p));
+    }
+  }
+  for (const auto& v : inputs) LLVMFuzzerTestOneInput(v.data(), v.size());
+  std::printf("replayed %zu inputs\n", inputs.size());
+  if (seconds <= 0 || inputs.empty()) return 0;
+  std::mt19937_64 g(1);
+  std::size_t runs = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    auto v = inputs[g() % inputs.size()];
+    mutate(v, inputs, g);
+    LLVMFuzzerTestOneInput(v.data(), v.size());
+    ++runs;
+  }
+  std::printf("%zu mutated inputs in %.0f s: no crash\n", runs, seconds);
+  return 0;
+}
