@@ -311,7 +311,12 @@ void H5Writer::dataset(const std::string& name, const std::vector<double>& data,
                         [this](const std::string& p) { return dim_size(p); },
                         [&](hid_t d) { attach(d, dims, name); },
                         [this](const std::string& p, const std::vector<std::size_t>& sh) { return reuse(p, sh); });
-  if (data.size() >= kShareMin) written_.emplace(content_hash(data), absolute(name, "/"));
+  if (data.size() >= kShareMin) {
+    // one entry per dataset: a run file rewrites the same datasets at every checkpoint
+    const std::string path = absolute(name, "/");
+    std::erase_if(written_, [&](const auto& e) { return e.second == path; });
+    written_.emplace(content_hash(data), path);
+  }
 }
 
 std::string H5Writer::written_as(const std::vector<double>& data) const {
@@ -547,12 +552,18 @@ void H5Writer::truncate(const std::string& name, std::size_t rows) {
   check(s, "truncate " + name);
 }
 
-void H5Writer::reserve(std::uint64_t bytes) {
+namespace {
+int posix_fd(hid_t file) {  // -1 unless the file is an ordinary POSIX file
   void* handle = nullptr;
-  if (H5Fget_vfd_handle(file_, H5P_DEFAULT, &handle) < 0 || handle == nullptr) return;  // not a POSIX file
-  const int fd = *static_cast<int*>(handle);
+  if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) < 0 || handle == nullptr) return -1;  // not a POSIX file
+  return *static_cast<int*>(handle);
+}
+}  // namespace
+
+void H5Writer::reserve(std::uint64_t bytes) {
+  const int fd = posix_fd(file_);
   struct stat st {};
-  if (fstat(fd, &st) != 0) return;
+  if (fd < 0 || fstat(fd, &st) != 0) return;
   const int e = posix_fallocate(fd, st.st_size, static_cast<off_t>(bytes));
   if (e == 0) return;
   if (ftruncate(fd, st.st_size) != 0) {  // give back a partial extension; the file is as it was
@@ -560,12 +571,26 @@ void H5Writer::reserve(std::uint64_t bytes) {
   throw RunError(fmt::format("no room for {} more bytes in '{}' ({})", bytes, partial_.string(), std::strerror(e)));
 }
 
+// After a flush: the file ends where HDF5's allocated space ends (HDF5 does not see the
+// bytes reserve() added, so it would not cut them itself).
+static void give_back_reserve(hid_t file) {
+  const int fd = posix_fd(file);
+  haddr_t eoa = 0;
+  struct stat st {};
+  if (fd < 0 || H5Fget_eoa(file, &eoa) < 0 || fstat(fd, &st) != 0) return;
+  if (static_cast<haddr_t>(st.st_size) > eoa && ftruncate(fd, static_cast<off_t>(eoa)) != 0) {
+  }
+}
+
 void H5Writer::flush() {
-  if (file_ >= 0) check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush " + partial_.string());
+  if (file_ < 0) return;
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush " + partial_.string());
+  if (mode_ != H5Mode::Replace) give_back_reserve(file_);
 }
 
 void H5Writer::commit() {
   if (committed_) return;
+  if (mode_ != H5Mode::Replace) flush();
   check(H5Fclose(file_), "close " + partial_.string());
   file_ = -1;
   committed_ = true;

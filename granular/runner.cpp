@@ -101,7 +101,8 @@ void write_checkpoint(H5Writer& out, const Simulation& sim, const std::vector<Ob
   out.reserve(room / 4);
   out.attr(kNext, "written", std::int64_t{1});
   out.flush();
-  out.reserve(room / 4);
+  // (the renames change only a few links; HDF5 keeps a reservation made here as
+  // allocated space, so none is made)
   if (out.exists(kLatest)) out.move(kLatest, kPrevious);
   out.move(kNext, kLatest);
   out.flush();

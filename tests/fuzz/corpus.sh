@@ -24,6 +24,11 @@ trap 'rm -rf "$W"' EXIT
   --set observe.transient=0 --set observe.block_dt=0.5 --set run.checkpoint_every=0.5 --duration 1.5 \
   --out "$W/run" --quiet 2> /dev/null
 cp "$W/run/RUN.h5" "$OUT/h5/RUN.h5"
+# a smaller one (no observers but the energy series): cheaper to mutate, the checkpoint's paths
+"$LF" granular run "$SRC/configs/granular/narrow_ebc.toml" --set box.lx=4.0 --set particles.layers=1.0 \
+  --set observe.fields=false --set observe.columns=false --set observe.com=false \
+  --set run.checkpoint_every=0.5 --duration 1 --out "$W/bare" --quiet 2> /dev/null
+cp "$W/bare/RUN.h5" "$OUT/h5/RUN_bare.h5"
 "$LF" granular analyze "$W/run/RUN.h5" --quiet > /dev/null 2>&1 && cp "$W"/run/*analysis*.h5 "$OUT/h5/" 2> /dev/null || true
 /usr/bin/python3 - "$OUT/h5/summary_like.h5" <<'PY'
 import sys, h5py, numpy as np
