@@ -8,7 +8,9 @@
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto [text, rest] = lf::fuzz::document_and_sets(data, size);
+  const auto input = lf::fuzz::document_and_sets(data, size);
+  const std::string& text = input.first;
+  const std::vector<std::string>& rest = input.second;
   lf::fuzz::refused_or_read([&] {
     const auto t = lf::fitting::DataTable::from_csv_text(text, "fuzz.csv");
     for (const auto& n : t.names()) {

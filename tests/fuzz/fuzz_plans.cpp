@@ -10,7 +10,9 @@
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto [text, sets] = lf::fuzz::document_and_sets(data, size);
+  const auto input = lf::fuzz::document_and_sets(data, size);
+  const std::string& text = input.first;
+  const std::vector<std::string>& sets = input.second;
   const auto plan = lf::fuzz::scratch_file(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), ".toml");
   lf::fuzz::refused_or_read([&] {
     const auto p = lf::granular::sweep::load_plan(plan, sets);

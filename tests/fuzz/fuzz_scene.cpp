@@ -9,7 +9,9 @@
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto [text, sets] = lf::fuzz::document_and_sets(data, size);
+  const auto input = lf::fuzz::document_and_sets(data, size);
+  const std::string& text = input.first;
+  const std::vector<std::string>& sets = input.second;
   lf::fuzz::refused_or_read([&] {
     const lf::Scene scene = lf::Scene::parse(lf::granular::granular_schema(), text, "fuzz.toml", sets);
     (void)scene.to_toml();
