@@ -89,7 +89,7 @@ bool is_hdf5(const std::filesystem::path& p) {
 }  // namespace
 
 DataTable DataTable::load(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path))
+  if (std::error_code ec; !std::filesystem::exists(path, ec))
     throw InputError("data file '" + path.string() + "' does not exist");
   if (is_hdf5(path)) return from_hdf5(path);
   std::ifstream f(path);

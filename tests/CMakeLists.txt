@@ -43,3 +43,6 @@ foreach(t ${cli_tests})
 endforeach()
 # The whole demo (about a minute on two idle cores), slower beside the rest of the suite.
 set_tests_properties(cli_demo_report PROPERTIES TIMEOUT 900)
+
+# Fuzz targets (tests/fuzz/): replay and smoke tests here, libFuzzer binaries under `make fuzz`.
+add_subdirectory(fuzz)

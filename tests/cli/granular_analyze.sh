@@ -23,7 +23,7 @@ lo, hi = j["tau_v_fit_window"]
 tau = j["tau_v"]
 assert j["tau_v_resolved"] == (None not in (tau, lo, hi) and hi - lo >= tau), j
 with h5py.File(f"{d}/r/RUN.h5", "r") as f:
-    vz, cnt = f["fields/vz"][...], f["fields/count"][...]
+    vz, cnt = f["fields/vz"][...].astype(float), f["fields/count"][...].astype(float)
     samples = f["fields"].attrs["samples"]
     n = f["columns/n"][...]
     omega = 40.0
@@ -60,8 +60,9 @@ e = ds["hist_edges"].values; p = ds["hist_density"].values
 assert abs((p * np.diff(e)).sum() - 1) < 1e-9
 # <C(t)>_t: the same rule on every short-time window, then the mean over windows
 with h5py.File(f"{d}/r/RUN.h5", "r") as f:
-    wv, wc, ws = f["fields/window_vz"][...], f["fields/window_count"][...], f["fields/window_samples"][...]
-    cvz = f["columns/vz"][...]
+    # float64 arithmetic, as the analysis does (the file may store float32 means)
+    wv, wc = f["fields/window_vz"][...].astype(float), f["fields/window_count"][...].astype(float)
+    ws, cvz = f["fields/window_samples"][...].astype(float), f["columns/vz"][...].astype(float)
 Ct = []
 for v, c, s_ in zip(wv, wc, ws):
     best_c = None

@@ -31,7 +31,7 @@ refused "only run\.\* keys may change on resume \(not 'box.lx=12.0'\)" "--resume
   --resume "$W/a/RUN.h5" --set box.lx=12.0
 cp "$W/a/RUN.h5" "$W/nock.h5"
 $PY -c "import h5py; f = h5py.File('$W/nock.h5', 'r+'); del f['checkpoint']"
-refused "nock.h5: no /checkpoint to resume from" "--resume from a file without /checkpoint" \
+refused "nock.h5: no checkpoint to resume from" "--resume from a file without /checkpoint" \
   --resume "$W/nock.h5" --duration 3
 # a run.* key may change on resume
 "$LF" granular run --resume "$W/a/RUN.h5" --duration 3 --set run.checkpoint_every=0.5 --quiet \
