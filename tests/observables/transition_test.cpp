@@ -62,7 +62,9 @@ TEST(Transition, NoKinkGivesNoWidth) {
     c.push_back(0.01 * (30 + i) + 0.001 * ((i * 7) % 3));
   }
   const auto t = estimate_transition(w, c, 0.1);
-  EXPECT_TRUE(std::isnan(t.omega_1) || (t.omega_1 < t.omega_2 && t.omega_1 >= 30 && t.omega_2 <= 39));
+  // a straight line has no transition region: no width, no omega_c, and no crossing of A omega
+  EXPECT_TRUE(std::isnan(t.omega_1)) << t.omega_1 << " .. " << t.omega_2;
+  EXPECT_TRUE(std::isnan(t.omega_c_lines));
   EXPECT_TRUE(std::isnan(t.omega_c));
 }
 
