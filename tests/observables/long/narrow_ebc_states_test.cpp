@@ -2,8 +2,8 @@
 // (l_x = 50, l_y = 5, F = 12, r_p = 0.9; Sec. sec:Description).
 //  * omega = 30 is the granular Leidenfrost state: density inverted (a dilute hot gas under
 //    a dense bed: the density at the floor is well below the bed's maximum, and the
-//    temperature falls with height through the gas) and horizontally homogeneous
-//    (<C> < A omega, the paper's criterion for the Leidenfrost side of the transition).
+//    temperature falls with height through the gas) and horizontally homogeneous (the
+//    mode 1/l_x of v_z at the level of its noise: mode_over_noise below).
 //  * omega = 40 should be in the buoyancy-driven convective state (<C> > A omega, two rolls
 //    lambda_c = 50). With the stated A = 0.1 this engine's bed is still a homogeneous
 //    crystal there (2000-time-unit runs, docs/validation/narrow_ebc.md: it convects only
@@ -67,6 +67,36 @@ void expect_leidenfrost_profile(const std::string& tag) {
   EXPECT_GT(Tz[0], 5 * Tz[top - nz.begin()]);  // the gas is hot, the bed cold
 }
 
+// "In the Leidenfrost state, both rho and T are homogeneous in the x-direction, while in the
+// convective state the profiles are modulated by a dominant mode k_c" (Sec. sec:Description):
+// measured against the mode amplitude that pure noise gives. If the columns' v_z(x_j, t)
+// fluctuated independently with variances s_j^2 about their means, the mode k = 1/l_x of
+// v_z/omega would be Rayleigh distributed with mean sqrt(pi V / 4), V = 3 sum_j s_j^2 /
+// (N_x omega)^2. The ratio of <A> at k = 1/l_x to that floor is 1 for structureless noise,
+// a little above it for noise correlated between neighbouring columns, and far above it for
+// standing rolls.
+double mode_over_noise(const std::string& tag, double omega) {
+  lf::H5Reader in(fs::temp_directory_path() / ("lf_obs_long_" + tag) / "RUN.h5");
+  const auto vz = in.real("/columns/vz");
+  const auto shape = in.shape("/columns/vz");
+  const std::size_t nt = shape[0], nx = shape[1];
+  double V = 0, A = 0;
+  for (std::size_t j = 0; j < nx; ++j) {
+    double m = 0, m2 = 0;
+    for (std::size_t t = 0; t < nt; ++t) m += vz[t * nx + j] / nt, m2 += vz[t * nx + j] * vz[t * nx + j] / nt;
+    V += 3.0 * (m2 - m * m) / (double(nx) * nx * omega * omega);
+  }
+  for (std::size_t t = 0; t < nt; ++t) {
+    double re = 0, im = 0;
+    for (std::size_t j = 0; j < nx; ++j) {
+      const double ph = 2 * M_PI * (j + 0.5) / double(nx);
+      re += vz[t * nx + j] * std::cos(ph), im -= vz[t * nx + j] * std::sin(ph);
+    }
+    A += std::sqrt(3.0) * std::hypot(re, im) / (double(nx) * omega) / nt;
+  }
+  return A / std::sqrt(M_PI * V / 4);
+}
+
 // The time-averaged v_z across the bed at its densest height, against the modes that fit
 // elastic walls, cos(pi j x / l_x) (j rolls, up/down flows at the walls): the best j and
 // its |correlation|.
@@ -102,7 +132,7 @@ std::pair<int, double> roll_mode(const std::string& tag) {
 TEST(NarrowEbc, LeidenfrostStateAtOmega30) {
   const auto r = run_narrow(30.0, 300.0, "w30");
   expect_leidenfrost_profile("w30");
-  EXPECT_LT(r.summary["C_star"].get<double>(), 1.0);  // horizontally homogeneous
+  EXPECT_LT(mode_over_noise("w30", 30.0), 3.0);  // horizontally homogeneous: the mode at its noise level
 }
 
 TEST(NarrowEbc, DISABLED_ConvectionAtOmega40) {
@@ -114,14 +144,14 @@ TEST(NarrowEbc, DISABLED_ConvectionAtOmega40) {
 TEST(NarrowEbc, LeidenfrostAtOmega30WithTwiceTheAmplitude) {
   const auto r = run_narrow(30.0, 300.0, "w30_a02", 0.9, 0.2);
   expect_leidenfrost_profile("w30_a02");
-  // homogeneous: no mode carries v_z, and C* stays at the Leidenfrost level (the convective
-  // runs of the A = 0.2 sweep give 0.24-0.45)
-  EXPECT_LT(r.summary["C_star"].get<double>(), 0.08);
+  // homogeneous: no mode carries v_z beyond its noise (measured 1.6 on a 450-unit run)
+  EXPECT_LT(mode_over_noise("w30_a02", 30.0), 3.0);
+  EXPECT_LT(r.summary["C_star"].get<double>(), 1.0);  // the paper: "lower than A omega"
 }
 
 TEST(NarrowEbc, TwoRollsAtOmega40WithTwiceTheAmplitude) {
   const auto r = run_narrow(40.0, 300.0, "w40_a02", 0.9, 0.2);
-  EXPECT_GT(r.summary["C_star"].get<double>(), 0.15);  // 5x the Leidenfrost state's 0.027
+  EXPECT_GT(mode_over_noise("w40_a02", 40.0), 5.0);  // standing rolls (measured 12.6 on 450 units)
   const auto [rolls, corr] = roll_mode("w40_a02");
   EXPECT_EQ(rolls, 2);  // the paper's two rolls, lambda = 2 l_x / 2 = 50
   EXPECT_GT(corr, 0.8);
@@ -138,7 +168,7 @@ TEST(NarrowEbc, ConvectionRollsWhenLessDissipative) {
   // metastability the paper reports between states of different roll numbers. So the test
   // asks for convection with rolls that fit the walls, not for one particular number.
   const auto r = run_narrow(32.0, 300.0, "w32_rp097", 0.97);
-  EXPECT_GT(r.summary["C_star"].get<double>(), 0.15);  // 10x the Leidenfrost state's 0.015
+  EXPECT_GT(mode_over_noise("w32_rp097", 32.0), 5.0);  // standing rolls, far above the noise
   const auto [rolls, best] = roll_mode("w32_rp097");
   EXPECT_GT(best, 0.8) << "best mode " << rolls << " rolls";
   std::printf("r_p = 0.97, omega = 32: C* = %.3f, %d roll(s), |corr| = %.3f\n", r.summary["C_star"].get<double>(),
