@@ -103,14 +103,7 @@ void run_fit(const FitCli& o) {
     for (std::size_t i = o.skip; i < all.size(); i += o.thin) r.push_back(all[i]);
     // A time series (the particles' A_c(t), SH's |a(t)|) is correlated: its errors are those
     // of n_eff = var / err^2 independent samples, err the blocking error of its mean.
-    double n_eff = static_cast<double>(r.size());
-    if (!o.independent) {
-      const auto b = block_mean(r);
-      double var = 0;
-      for (double x : r) var += (x - b.mean) * (x - b.mean);
-      var /= static_cast<double>(r.size());
-      if (std::isfinite(b.error) && b.error > 0) n_eff = std::min(n_eff, var / (b.error * b.error));
-    }
+    const double n_eff = o.independent ? static_cast<double>(r.size()) : effective_samples(r);
     spdlog::info("maximum-likelihood fit of {} samples from {} (skip {}, thin {}; errors for {:.0f} independent)",
                  r.size(), o.samples, o.skip, o.thin, n_eff);
     const auto fits = fitting::fit_sample_models(r, models, o.samples, n_eff);

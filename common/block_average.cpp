@@ -1,5 +1,6 @@
 #include "common/block_average.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -50,6 +51,15 @@ MeanError over_blocks(std::span<const double> v) {
   for (double x : v)
     if (std::isfinite(x)) s2 += (x - m) * (x - m);
   return {m, std::sqrt(s2 / static_cast<double>(n - 1) / static_cast<double>(n)), n};
+}
+
+double effective_samples(std::span<const double> x) {
+  const double n = static_cast<double>(x.size());
+  const auto b = block_mean(x);
+  if (!(std::isfinite(b.error) && b.error > 0)) return n;
+  double var = 0;
+  for (double v : x) var += (v - b.mean) * (v - b.mean);
+  return std::min(n, var / n / (b.error * b.error));
 }
 
 }  // namespace lf

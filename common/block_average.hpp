@@ -19,6 +19,9 @@ struct MeanError {
 };
 
 MeanError block_mean(std::span<const double> x, std::size_t min_blocks = 16);
+// The independent-sample count a correlated series is worth: n_eff = var / err^2, err its
+// blocking error of the mean, at most x.size() (x.size() when the error cannot be estimated).
+double effective_samples(std::span<const double> x);
 MeanError over_blocks(std::span<const double> per_block);
 
 }  // namespace lf

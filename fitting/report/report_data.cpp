@@ -397,13 +397,7 @@ void gather_ps(const Scene& sc, json& out) {
       const auto parsed = parse_sample_spec(spec);
       const auto r = load_samples(parsed);
       // A_c(t) is a time series: its errors count n_eff = var / (blocking error)^2 samples
-      const auto b = block_mean(r);
-      double var = 0;
-      for (double x : r) var += (x - b.mean) * (x - b.mean);
-      var /= static_cast<double>(r.size());
-      const double n_eff = std::isfinite(b.error) && b.error > 0 ? std::min<double>(r.size(), var / (b.error * b.error))
-                                                                 : static_cast<double>(r.size());
-      const auto fits = fit_sample_models(r, models, spec, n_eff);
+      const auto fits = fit_sample_models(r, models, spec, effective_samples(r));
       const auto h = histogram_from_zero(r, static_cast<std::size_t>(std::clamp(
                                                 static_cast<int>(std::sqrt(double(r.size()))), 10, 80)));
       out["ps"]["histograms"].push_back(

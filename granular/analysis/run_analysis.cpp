@@ -36,6 +36,26 @@ MeanError finite_mean(const std::vector<double>& x) {
   return block_mean(f);
 }
 
+// Consecutive frames [f0, f1) of stored fields (mean v_z and particle-sample counts per bin,
+// `per` bins a frame) merged into one: count-weighted means, counts and samples summed.
+struct Frame {
+  std::vector<double> vz, count;
+  double samples = 0;
+};
+Frame merge_frames(const std::vector<double>& vz, const std::vector<double>& count, const std::vector<double>& samples,
+                   std::size_t per, std::size_t f0, std::size_t f1) {
+  Frame m{std::vector<double>(per, 0.0), std::vector<double>(per, 0.0), 0.0};
+  for (std::size_t f = f0; f < f1; ++f) {
+    m.samples += samples[f];
+    for (std::size_t i = 0; i < per; ++i) {
+      m.vz[i] += vz[f * per + i] * count[f * per + i];
+      m.count[i] += count[f * per + i];
+    }
+  }
+  for (std::size_t i = 0; i < per; ++i) m.vz[i] = m.count[i] > 0 ? m.vz[i] / m.count[i] : 0.0;
+  return m;
+}
+
 void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r,
                 double A_omega) {
   const auto shape = in.shape("/fields/vz");
@@ -50,17 +70,8 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
   const std::size_t nb = bs.size(), per = nz * nx;
   const std::size_t B = std::min<std::size_t>(static_cast<std::size_t>(opt.blocks), nb);
   for (std::size_t p = 0; p < B; ++p) {
-    std::vector<double> vz(per, 0.0), cnt(per, 0.0);
-    double s = 0;
-    for (std::size_t b = p * nb / B; b < (p + 1) * nb / B; ++b) {
-      s += bs[b];
-      for (std::size_t i = 0; i < per; ++i) {
-        vz[i] += bvz[b * per + i] * bcnt[b * per + i];
-        cnt[i] += bcnt[b * per + i];
-      }
-    }
-    for (std::size_t i = 0; i < per; ++i) vz[i] = cnt[i] > 0 ? vz[i] / cnt[i] : 0.0;
-    r.C_blocks.push_back(convection_intensity(vz, cnt, nz, nx, s, opt.min_occupancy).C);
+    const Frame f = merge_frames(bvz, bcnt, bs, per, p * nb / B, (p + 1) * nb / B);
+    r.C_blocks.push_back(convection_intensity(f.vz, f.count, nz, nx, f.samples, opt.min_occupancy).C);
   }
   const auto e = over_blocks(r.C_blocks);
   j["C_mean"] = ci.C;
@@ -82,20 +93,12 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
   std::vector<double> gvz, gcnt, gsmp;
   r.t_windows.clear();
   for (std::size_t w0 = 0; w0 + group <= nw; w0 += group) {
-    std::vector<double> vz(wper, 0.0), cnt(wper, 0.0);
-    double smp = 0, t = 0;
-    for (std::size_t w = w0; w < w0 + group; ++w) {
-      smp += wsmp[w];
-      t += wt[w] / static_cast<double>(group);
-      for (std::size_t i = 0; i < wper; ++i) {
-        vz[i] += wvz[w * wper + i] * wcnt[w * wper + i];
-        cnt[i] += wcnt[w * wper + i];
-      }
-    }
-    for (std::size_t i = 0; i < wper; ++i) vz[i] = cnt[i] > 0 ? vz[i] / cnt[i] : 0.0;
-    gvz.insert(gvz.end(), vz.begin(), vz.end());
-    gcnt.insert(gcnt.end(), cnt.begin(), cnt.end());
-    gsmp.push_back(smp);
+    const Frame f = merge_frames(wvz, wcnt, wsmp, wper, w0, w0 + group);
+    gvz.insert(gvz.end(), f.vz.begin(), f.vz.end());
+    gcnt.insert(gcnt.end(), f.count.begin(), f.count.end());
+    gsmp.push_back(f.samples);
+    double t = 0;
+    for (std::size_t w = w0; w < w0 + group; ++w) t += wt[w] / static_cast<double>(group);
     r.t_windows.push_back(t);
   }
   r.C_t = convection_series(gvz, gcnt, gsmp, ws.at(1), ws.at(2), opt.min_occupancy);
