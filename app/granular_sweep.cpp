@@ -40,11 +40,16 @@ void sweep(const SweepCliOptions& o) {
   if (o.workers < 0) throw InputError("--workers must be >= 0 (0: every core)");
   if (o.dry_run) {
     nlohmann::json pts = nlohmann::json::array();
+    auto duration = [&](const granular::sweep::Point& p) {
+      return plan.scene_of(p).real("run.duration");
+    };
     for (const auto& p : plan.points)
-      pts.push_back({{"name", p.name}, {"omega", p.omega}, {"boundary", p.boundary}, {"seed", p.seed}});
+      pts.push_back({{"name", p.name}, {"omega", p.omega}, {"boundary", p.boundary}, {"seed", p.seed},
+                     {"duration", duration(p)}});
     if (o.common.json) emit_json({{"points", pts}, {"out", plan.out_dir.string()}});
     else
-      for (const auto& p : plan.points) fmt::print("{} omega={} boundary={} seed={}\n", p.name, p.omega, p.boundary, p.seed);
+      for (const auto& p : plan.points)
+        fmt::print("{} omega={} boundary={} seed={} duration={}\n", p.name, p.omega, p.boundary, p.seed, duration(p));
     return;
   }
   granular::sweep::SweepOptions so;

@@ -23,6 +23,10 @@ SceneSchema build() {
   s.integer("sweep.seeds", 1, 1, 100000, "independent seeds per (boundary, omega)");
   s.integer("sweep.seed", 1, 0, 9223372036854775807LL, "base seed: each point's run.seed derives from it");
   s.real("sweep.duration", 0.0, 0.0, 1e12, "sqrt(d/g)", "run.duration of every point (0: the scene's)");
+  s.real_list("sweep.near.omega", {}, 0.0, 1e4, "sqrt(g/d)",
+              "further frequencies, near the threshold, whose points run longer and with more seeds");
+  s.real("sweep.near.duration", 0.0, 0.0, 1e12, "sqrt(d/g)", "run.duration of the near points (0: sweep.duration)");
+  s.integer("sweep.near.seeds", 0, 0, 100000, "seeds per (boundary, omega) of the near points (0: sweep.seeds)");
   s.string_list("sweep.set", {}, {}, "extra key=value settings applied to every point's scene");
   s.string("sweep.out", "sweep", "output directory (relative: to the working directory)");
   s.integer("sweep.workers", 0, 0, 4096, "simultaneous points on this machine (0: every core)");
@@ -116,25 +120,36 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   std::vector<std::string> bcs = s.string_list("sweep.boundaries");
   if (bcs.empty()) bcs.push_back(base.str("box.x_boundary"));
   const auto& omegas = s.real_list("sweep.omega");
-  if (omegas.empty()) throw InputError(fmt::format("{}: sweep.omega must list at least one frequency", file.string()));
+  const auto& near = s.real_list("sweep.near.omega");
+  if (omegas.empty() && near.empty())
+    throw InputError(fmt::format("{}: sweep.omega must list at least one frequency", file.string()));
   const int nseeds = static_cast<int>(s.integer("sweep.seeds"));
+  const int near_seeds = s.integer("sweep.near.seeds") > 0 ? static_cast<int>(s.integer("sweep.near.seeds")) : nseeds;
+  const double near_duration = s.real("sweep.near.duration");
   const auto base_seed = static_cast<std::uint64_t>(s.integer("sweep.seed"));
-  for (const auto& b : bcs)
-    for (double w : omegas)
-      for (int k = 0; k < nseeds; ++k) {
-        Point pt;
-        pt.index = p.points.size();
-        pt.boundary = b;
-        pt.omega = w;
-        pt.seed_index = k;
-        pt.seed = point_seed(base_seed, b, w, k);
-        pt.name = fmt::format("{}_w{:.4f}_s{}", b, w, k);
-        p.points.push_back(pt);
-      }
+  // Near points differ only in duration and seed count: their seeds come from the same hash,
+  // so moving a frequency between the lists keeps its trajectories.
+  auto add = [&](const std::string& b, double w, int seeds, double duration) {
+    for (int k = 0; k < seeds; ++k) {
+      Point pt;
+      pt.index = p.points.size();
+      pt.boundary = b;
+      pt.omega = w;
+      pt.seed_index = k;
+      pt.seed = point_seed(base_seed, b, w, k);
+      pt.duration = duration;
+      pt.name = fmt::format("{}_w{:.4f}_s{}", b, w, k);
+      p.points.push_back(pt);
+    }
+  };
+  for (const auto& b : bcs) {
+    for (double w : omegas) add(b, w, nseeds, 0.0);
+    for (double w : near) add(b, w, near_seeds, near_duration);
+  }
   for (std::size_t i = 0; i < p.points.size(); ++i)
     for (std::size_t j = i + 1; j < p.points.size(); ++j)
       if (p.points[i].name == p.points[j].name)
-        throw InputError(fmt::format("{}: point '{}' appears twice (repeated omega or boundary?)", file.string(),
+        throw InputError(fmt::format("{}: point '{}' appears twice (an omega repeated, or in both sweep.omega and sweep.near.omega?)", file.string(),
                                      p.points[i].name));
   return p;
 }
@@ -144,7 +159,8 @@ Scene Plan::scene_of(const Point& pt) const {
   all.push_back(fmt::format("box.x_boundary=\"{}\"", pt.boundary));
   all.push_back("drive.omega=" + toml_real(pt.omega));
   all.push_back(fmt::format("run.seed={}", pt.seed));
-  if (duration > 0) all.push_back("run.duration=" + toml_real(duration));
+  const double d = pt.duration > 0 ? pt.duration : duration;
+  if (d > 0) all.push_back("run.duration=" + toml_real(d));
   return Scene::parse(granular_schema(), base_scene_text, base_scene_file.string(), all);
 }
 

@@ -11,6 +11,10 @@
 //   set = ["observe.column_dt=0.1"]         # extra settings for every point
 //   out = "sweeps/narrow_ebc"               # output directory (relative to the working dir)
 //   workers = 0                             # 0: every core
+//   [sweep.near]                            # optional: points near the threshold
+//   omega = [33.8, 33.85]                   # further frequencies (not in sweep.omega)
+//   duration = 5000.0                       # their run.duration (0: sweep.duration)
+//   seeds = 2                               # their seeds per (boundary, omega) (0: sweep.seeds)
 //   [analysis]  min_occupancy, blocks, fit_hi, fit_lo, fast_ratio, noise_sigmas, hist_bins (as `granular analyze`)
 //
 // Point seeds: run.seed = SplitMix64 hash of (seed, boundary, omega, seed index), so a
@@ -33,6 +37,7 @@ struct Point {
   double omega = 0;
   int seed_index = 0;
   std::uint64_t seed = 0;
+  double duration = 0;  // run.duration of this point (0: the plan's)
   std::string name;  // directory of the point: "<boundary>_w<omega>_s<seed index>"
 };
 
