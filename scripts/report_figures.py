@@ -165,58 +165,102 @@ def fig_amplitude(d, outdir, written):
     save(fig, outdir, "A_c", written)
 
 
+def hist_mean(e, p):
+    w = np.diff(e)
+    mass = np.nansum(p * w)
+    return np.nansum(0.5 * (e[1:] + e[:-1]) * p * w) / mass if mass > 0 else np.nan
+
+
 def fig_ps(d, outdir, written):
     ps = d.get("ps", {})
     hists, curves = ps.get("histograms", []), ps.get("curves", [])
     if not hists and not curves:
         return
-    # Left: as measured. Right: each histogram and curve in units of its own mean |a|, so that
-    # the particles' A_c (a scale lambda below the normal form's a) compare in shape.
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
-    styles = {"particles": "C0", "sh": "C1", "langevin": "C2"}
-    pcount = 0
-    for h in hists:
+    parts = [h for h in hists if h["source"] == "particles"]
+    shs = [h for h in hists if h["source"] == "sh"]
+    others = [h for h in hists if h["source"] != "particles" and not h.get("paired_with")]
+    paired = {h.get("file") for h in hists if h.get("paired_with")}
+    loose = [c for c in curves if "input" not in c and c.get("file") not in paired]
+    mles = {m.get("input"): m for m in ps.get("mle", [])}
+    dist = {r.get("input"): r for r in ps.get("distances", [])}
+    # One panel per particle point, in units of the particles' own mean A_c: the histogram, the
+    # exact P_s at its cubic and quintic MLE (the preferred one thick), the Langevin ensemble run
+    # at the preferred MLE (read as a = s r), and each Swift-Hohenberg run in units of its own
+    # mean (shape only). A last panel holds the continuum runs as they are, with their own P_s.
+    n = len(parts) + (1 if (others or loose) else 0)
+    ncol = min(3, max(n, 1))
+    nrow = (n + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.3 * nrow), squeeze=False)
+    flat = axes.ravel()
+    for ax in flat[n:]:
+        ax.set_visible(False)
+    for i, h in enumerate(parts):
+        ax = flat[i]
         e, p = arr(h["edges"]), arr(h["density"])
-        c = styles.get(h["source"], "C3")
-        if h["source"] == "particles":
-            c = ["C0", "C9", "C4", "C6", "C8"][pcount % 5]
-            pcount += 1
-        ax.stairs(p, e, label=h["label"], color=c, lw=1.5)
-        mid = 0.5 * (e[1:] + e[:-1])
-        mass = np.nansum(p * np.diff(e))
-        m = np.nansum(mid * p * np.diff(e)) / mass if mass > 0 else np.nan
-        if np.isfinite(m) and m > 0:
-            bx.stairs(p * m, e / m, color=c, lw=1.5)
-    for i, c in enumerate(curves):
-        r, p = arr(c["r"]), arr(c["p"])
-        ax.plot(r, p, "--", lw=1, color=f"C{(i + 4) % 10}", label=c["label"])
-        w = np.gradient(r)
-        mass = np.nansum(p * w)
-        m = np.nansum(r * p * w) / mass if mass > 0 else np.nan
-        if np.isfinite(m) and m > 0:
-            bx.plot(r / m, p * m, "--", lw=1, color=f"C{(i + 4) % 10}")
-    # x range: where any histogram or curve is above 1e-3 of its peak (the tables span the
-    # whole numerical support, far into the tail).
-    xmax = 0.0
-    for h in hists:
-        e, p = arr(h["edges"]), arr(h["density"])
-        if np.any(p > 0):
-            xmax = max(xmax, e[1:][p > 1e-3 * np.nanmax(p)].max())
-    for c in curves:
-        r, p = arr(c["r"]), arr(c["p"])
-        if np.any(p > 0):
-            xmax = max(xmax, r[p > 1e-3 * np.nanmax(p)].max())
-    if xmax > 0:
-        ax.set_xlim(0, 1.05 * xmax)
-    ax.set_xlabel(r"$|a|$")
-    ax.set_ylabel(r"$P_s(|a|)$")
-    bx.set_xlim(0, 3.5)
-    bx.set_xlabel(r"$|a| / \langle |a| \rangle$")
-    bx.set_ylabel(r"$\langle |a| \rangle\, P_s$")
-    bx.set_title("each in units of its own mean", fontsize=9)
-    if ps.get("theory_only"):
-        ax.set_title("exact P_s at the paper's parameters (no input data)", fontsize=9)
-    ax.legend(fontsize=6)
+        m = hist_mean(e, p)
+        if not (np.isfinite(m) and m > 0):
+            continue
+        ax.stairs(p * m, e / m, color="C0", lw=1.6, label="particles A_c(t)")
+        spec = h.get("input", "")
+        mle = mles.get(spec, {})
+        pref = mle.get("result", {}).get("preferred", "")
+        for c in curves:
+            if c.get("input") != spec:
+                continue
+            r, q = arr(c["r"]), arr(c["p"])
+            mod = c.get("model", "")
+            ax.plot(r / m, q * m, "--", color="C1" if mod == "cubic" else "C3", lw=2.0 if mod == pref else 1.0,
+                    label=f"exact P_s, {mod} MLE" + (" (preferred)" if mod == pref else ""))
+        for L in hists:
+            if L.get("paired_with") == spec:
+                sc = L["scale"]
+                le, lp = arr(L["edges"]) * sc, arr(L["density"]) / sc
+                ax.stairs(lp * m, le / m, color="C2", lw=1.2, label=f"Langevin at the {L.get('model', '')} MLE")
+        for j, S in enumerate(shs):
+            se, sp = arr(S["edges"]), arr(S["density"])
+            ms = hist_mean(se, sp)
+            if np.isfinite(ms) and ms > 0:
+                ax.stairs(sp * ms, se / ms, color=["0.45", "0.7"][j % 2], lw=1.0, ls=":",
+                          label=f"SH {S.get('file', S['label']).split('/')[-1]} (own mean)")
+        eps = mle.get("eps_point")
+        name = spec.split("/")[-1].split(":")[0]
+        title = name + (f", eps = {eps:+.3f}" if isinstance(eps, (int, float)) else "")
+        r = dist.get(spec, {})
+        if isinstance(r.get("noise_floor"), (int, float)):
+            title += f"\nL1 floor {r['noise_floor']:.2f}"
+            for k, lab in (("exact_cubic", "cubic"), ("exact_quintic", "quintic"), ("langevin_L1", "Langevin")):
+                if isinstance(r.get(k), (int, float)):
+                    title += f", {lab} {r[k]:.2f}"
+        if not pref:
+            title += "\n(no interior maximum: no MLE)"
+        ax.set_title(title, fontsize=8)
+        ax.set_xlim(0, 3.0)
+        ax.set_xlabel(r"$|a| / \langle A_c \rangle$")
+        ax.set_ylabel(r"$\langle A_c \rangle\, P_s$")
+        if i == 0:
+            ax.legend(fontsize=6)
+    if others or loose:
+        ax = flat[len(parts)]
+        for j, h in enumerate(others):
+            ax.stairs(arr(h["density"]), arr(h["edges"]), color=f"C{(j + 4) % 10}", lw=1.4, label=h["label"])
+        for j, c in enumerate(loose):
+            ax.plot(arr(c["r"]), arr(c["p"]), "--", lw=1, color=f"C{(j + 4) % 10}", label=c["label"])
+        xmax = 0.0
+        for h in others:
+            e, p = arr(h["edges"]), arr(h["density"])
+            if np.any(p > 0):
+                xmax = max(xmax, e[1:][p > 1e-3 * np.nanmax(p)].max())
+        for c in loose:
+            r, q = arr(c["r"]), arr(c["p"])
+            if np.any(q > 0):
+                xmax = max(xmax, r[q > 1e-3 * np.nanmax(q)].max())
+        if xmax > 0:
+            ax.set_xlim(0, 1.05 * xmax)
+        ax.set_xlabel(r"$|a|$")
+        ax.set_ylabel(r"$P_s(|a|)$")
+        ax.set_title("exact P_s at the paper's parameters (no input data)" if ps.get("theory_only")
+                     else "continuum runs as they are, with their own P_s", fontsize=8)
+        ax.legend(fontsize=6)
     save(fig, outdir, "P_s", written)
 
 

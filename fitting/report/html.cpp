@@ -1,5 +1,6 @@
 #include "fitting/report/html.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -49,6 +50,13 @@ std::string num(const json& v, const char* f = "{:.4g}") {
   const double x = v.get<double>();
   if (!std::isfinite(x)) return "&ndash;";
   return fmt::format(fmt::runtime(f), x);
+}
+
+// A long input path in a table cell: its last component, the whole path on hover.
+std::string short_input(const std::string& path) {
+  const auto k = path.rfind('/');
+  if (k == std::string::npos) return html_escape(path);
+  return "<span title=\"" + html_escape(path) + "\">" + html_escape(path.substr(k + 1)) + "</span>";
 }
 
 std::string pm(const json& obj, const std::string& key) {
@@ -229,7 +237,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
         const auto& x = f["result"][m];
         const std::string p = std::string(m) == "cubic" ? "eta" : "sigma";
         const bool has_lambda = f.contains("lambda") && f["lambda"].contains(m) && f["lambda"][m].is_number();
-        rows.push_back({html_escape(f["input"].get<std::string>()), m, pm(x, "eps"), pm(x, p),
+        rows.push_back({short_input(f["input"].get<std::string>()), m, pm(x, "eps"), pm(x, p),
                         num(x["log_likelihood"], "{:.7g}"),
                         num(x["n"], "{:.0f}") + " (" + num(x.value("n_eff", json()), "{:.0f}") + ")",
                         f.contains("eps_point") ? num(f["eps_point"], "{:.3g}") : "&ndash;",
@@ -239,7 +247,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
     for (const auto& f : d["ps"]["mle"])
       if (f["result"].contains("not_fitted"))
         for (const auto& [m, why] : f["result"]["not_fitted"].items())
-          rows.push_back({html_escape(f["input"].get<std::string>()), m,
+          rows.push_back({short_input(f["input"].get<std::string>()), m,
                           "no interior maximum: " + html_escape(why.get<std::string>()), "", "", "", "", "", ""});
     pg.table({"samples", "model", "&epsilon;&prime;", "&eta;&prime; or &sigma;&prime;", "log L",
               "n (n<sub>eff</sub>)", "&epsilon; of the point", "&lambda;", ""},
@@ -251,6 +259,43 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
          "own &epsilon; (&ndash;: unknown, or of the other sign). A &lambda; constant across &epsilon; is the "
          "test that the particles follow the model. Errors are those of n<sub>eff</sub> independent samples "
          "(blocking of the series).");
+  }
+
+  if (d["ps"].contains("distances") && !d["ps"]["distances"].empty()) {
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> sh_files;
+    for (const auto& r : d["ps"]["distances"])
+      for (const auto& sh : r["sh"])
+        if (std::find(sh_files.begin(), sh_files.end(), sh.value("file", "")) == sh_files.end())
+          sh_files.push_back(sh.value("file", ""));
+    for (const auto& r : d["ps"]["distances"]) {
+      std::vector<std::string> row{short_input(r["input"].get<std::string>()),
+                                   num(r.value("eps_point", json()), "{:.3g}"), num(r["n_eff"], "{:.0f}"),
+                                   num(r["noise_floor"], "{:.3f}"), num(r.value("exact_cubic", json()), "{:.3f}"),
+                                   num(r.value("exact_quintic", json()), "{:.3f}")};
+      row.push_back(r.contains("langevin_L1")
+                        ? num(r["langevin_L1"], "{:.3f}") + " (" + r["langevin_model"].get<std::string>() + ")"
+                        : "&ndash;");
+      for (const auto& f : sh_files) {
+        std::string v = "&ndash;";
+        for (const auto& sh : r["sh"])
+          if (sh.value("file", "") == f) v = num(sh["L1_mean_units"], "{:.3f}");
+        row.push_back(v);
+      }
+      rows.push_back(row);
+    }
+    std::vector<std::string> head{"samples", "&epsilon; of the point", "n<sub>eff</sub>", "noise floor",
+                                  "exact P<sub>s</sub>, cubic MLE", "exact P<sub>s</sub>, quintic MLE",
+                                  "Langevin at the preferred MLE"};
+    for (const auto& f : sh_files) head.push_back("SH " + short_input(f) + " (units of the mean)");
+    pg.table(head, rows);
+    pg.p("L1 distance of each particle histogram of A<sub>c</sub>(t) to the descriptions beside it "
+         "(0: identical, 2: disjoint), on the histogram's bins. The noise floor is the distance that "
+         "n<sub>eff</sub> independent samples give by chance alone; a distance near it says the "
+         "histogram cannot tell the two apart. The Langevin ensemble ran at the point's preferred MLE "
+         "in units of the fit's scale s and is read as a = s r; Swift-Hohenberg has no mapping onto "
+         "A<sub>c</sub>'s units and is compared in units of each one's mean (shape only). "
+         "&ndash;: no fit, or no run at these parameters.");
   }
 
   // --- cost

@@ -20,6 +20,7 @@
 #include "fitting/data_table.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/power_law.hpp"
+#include "fitting/report/ps_compare.hpp"
 #include "fitting/samples.hpp"
 
 namespace lf::fitting::report {
@@ -318,13 +319,15 @@ void gather_continuum(const std::string& file, const std::string& source, json& 
       out["missing"]["ps"].push_back(
           file + (edges.empty() ? ": no |a| histogram (hist_edges and hist_density, or r and a_abs_pdf)"
                                 : ": histogram edges and densities do not match"));
-    } else {
-      out["ps"]["histograms"].push_back(
-          {{"label", label}, {"source", source}, {"edges", edges}, {"density", dens}});
     }
     const auto eps = try_attr(h, {"eps"});
     const auto model = try_attr_string(h, "model").value_or(source == "sh" ? "cubic" : "");
     const auto D = try_attr(h, {"D", model == "quintic" ? "sigma" : "eta", "eta_amplitude"});
+    if (!edges.empty() && edges.size() == dens.size() + 1) {
+      json hist{{"label", label}, {"source", source}, {"file", file}, {"edges", edges}, {"density", dens}};
+      if (eps && D && !model.empty()) hist.update({{"model", model}, {"eps", *eps}, {"D", *D}});
+      out["ps"]["histograms"].push_back(hist);
+    }
     if (eps && D && (model == "cubic" || model == "quintic") && *D > 0) {
       const auto m = stationary::model_from_name(model);
       out["ps"]["curves"].push_back(ps_curve(
@@ -397,12 +400,16 @@ void gather_ps(const Scene& sc, json& out) {
       const auto parsed = parse_sample_spec(spec);
       const auto r = load_samples(parsed);
       // A_c(t) is a time series: its errors count n_eff = var / (blocking error)^2 samples
-      const auto fits = fit_sample_models(r, models, spec, effective_samples(r));
+      const double n_eff = effective_samples(r);
+      const auto fits = fit_sample_models(r, models, spec, n_eff);
       const auto h = histogram_from_zero(r, static_cast<std::size_t>(std::clamp(
                                                 static_cast<int>(std::sqrt(double(r.size()))), 10, 80)));
-      out["ps"]["histograms"].push_back(
-          {{"label", "particles (" + spec + ")"}, {"source", "particles"}, {"edges", h.edges},
-           {"density", h.density()}});
+      out["ps"]["histograms"].push_back({{"label", "particles (" + spec + ")"},
+                                         {"source", "particles"},
+                                         {"input", spec},
+                                         {"n_eff", n_eff},
+                                         {"edges", h.edges},
+                                         {"density", h.density()}});
       json mle{{"input", spec}, {"result", to_json(fits)}};
       // The P_s families are closed under r = lambda a (quintic: eps' = eps lambda^4, cubic:
       // eps' = eps lambda^2): the MLE's eps' against the point's own eps gives lambda.
@@ -422,17 +429,27 @@ void gather_ps(const Scene& sc, json& out) {
         }
       }
       out["ps"]["mle"].push_back(mle);
-      for (const auto& f : fits.fits)
-        out["ps"]["curves"].push_back(ps_curve(
-            fmt::format("exact P_s, {} MLE of particles: eps = {:.3g}, {} = {:.3g}",
-                        stationary::name(f.model), f.eps, noise_name(f.model), f.D),
-            f.model, f.eps, f.D));
+      for (const auto& f : fits.fits) {
+        auto c = ps_curve(fmt::format("exact P_s, {} MLE of particles: eps = {:.3g}, {} = {:.3g}",
+                                      stationary::name(f.model), f.eps, noise_name(f.model), f.D),
+                          f.model, f.eps, f.D);
+        c["input"] = spec;
+        c["model"] = stationary::name(f.model);
+        out["ps"]["curves"].push_back(c);
+      }
     } catch (const InputError& e) {
       out["missing"]["ps"].push_back(fmt::format("{}: {}", spec, e.what()));
     }
   }
-  for (const auto& f : sc.string_list("inputs.sh")) gather_continuum(f, "sh", out);
-  for (const auto& f : sc.string_list("inputs.amplitude")) gather_continuum(f, "langevin", out);
+  // each continuum file's curves carry its name, so that the figure keeps a file's P_s with its histogram
+  auto continuum = [&](const std::string& f, const std::string& source) {
+    const std::size_t k = out["ps"]["curves"].size();
+    gather_continuum(f, source, out);
+    for (std::size_t i = k; i < out["ps"]["curves"].size(); ++i) out["ps"]["curves"][i]["file"] = f;
+  };
+  for (const auto& f : sc.string_list("inputs.sh")) continuum(f, "sh");
+  for (const auto& f : sc.string_list("inputs.amplitude")) continuum(f, "langevin");
+  compare_ps(out["ps"]);
   if (sc.string_list("inputs.particle_samples").empty())
     out["missing"]["ps"].push_back("no particle samples of A_c(t) named (inputs.particle_samples)");
   if (sc.string_list("inputs.sh").empty())

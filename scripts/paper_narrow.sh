@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The paper's narrow-box quantities from leidenfrost's own particle runs (issue 16), for one
+# x boundary (ebc or pbc):
+#   1. the sweep configs/sweeps/paper_narrow_B.toml (resumes; finished points are skipped),
+#   2. its summary and transition table copied to docs/validation/paper/narrow_B/,
+#   3. the report's per-point data (A_c(t), S(k)) of the P_s points kept small in points/,
+#   4. the fits of <A_c>(eps): the paper's convention (a = A_c) and a free scale (a = s A_c),
+#   5. the continuum runs beside the particles: a Langevin ensemble at each point's own
+#      maximum-likelihood parameters, and Swift-Hohenberg with one mode and in the particles' box.
+# The comparison page is then
+#   leidenfrost compare configs/reports/paper_narrow.toml --out out/paper/narrow/report
+#
+#   scripts/paper_narrow.sh ebc [RUNS_DIR] [BIN]
+# RUNS_DIR holds the run files (about 10 GB a boundary; default out/paper); the sweep costs
+# about 2.6 core-hours a boundary on the project's 2-core VM (docs/validation/paper/).
+set -euo pipefail
+b=${1:?usage: scripts/paper_narrow.sh ebc|pbc [RUNS_DIR] [BIN]}
+runs=${2:-out/paper}
+bin=${3:-build/bin/leidenfrost}
+case $b in ebc | pbc) ;; *) echo "boundary must be ebc or pbc (is '$b')" >&2; exit 2 ;; esac
+plan=configs/sweeps/paper_narrow_$b.toml
+doc=docs/validation/paper/narrow_$b
+sweep=$runs/narrow_$b
+cont=$runs/narrow_continuum
+mkdir -p "$doc/points" "$cont"
+
+echo "== sweep $plan -> $sweep"
+"$bin" granular sweep "$plan" --out "$sweep"
+cp "$sweep/summary.csv" "$sweep/transition.csv" "$doc/"
+
+echo "== the P_s points: A_c(t) and S(k), below, near and above threshold"
+# The points the report shows (one seed each): the Leidenfrost branch (eps ~ -0.1), the
+# threshold, and three above it.
+for w in 30.5000 33.8500 35.0000 36.5000 38.0000 40.5000; do
+  p=$sweep/${b}_w${w}_s0/RUN.analysis.h5
+  if [[ -f $p ]]; then /usr/bin/python3 scripts/point_samples.py "$p" "$doc/points/${b}_w${w}.h5"; fi
+done
+
+echo "== fits of <A_c>(eps): the paper's convention and a free amplitude scale"
+"$bin" fit --model both --data "$doc/summary.csv" --boundary "$b" --bootstrap 200 --seed 1 \
+  --out "$doc/fit_paper.json" --quiet || echo "fit (paper's convention): no fit, see above"
+"$bin" fit --model both --data "$doc/summary.csv" --boundary "$b" --free-scale --bootstrap 200 --seed 1 \
+  --out "$doc/fit_free_scale.json" --quiet || echo "fit (free scale): no fit, see above"
+for f in "$doc"/points/*.h5; do
+  "$bin" fit --samples "$f:A_c" --model both --out "${f%.h5}.mle.json" --quiet || true
+done
+
+echo "== continuum beside the particles: a Langevin ensemble at each point's own MLE"
+# The MLE's (eps', D') belong to the raw A_c; the ensemble runs them in units of the fit's own
+# scale s (quintic eps'/s^4, sigma'/s^6; cubic eps'/s^2, eta'/s^4: the families are closed
+# under r = s r'), with the model the likelihood prefers. Points without an MLE get none.
+for mle in "$doc"/points/*.mle.json; do
+  [[ -f $mle ]] || continue
+  args=$(/usr/bin/python3 -c "
+import json; j = json.load(open('$mle')); m = j.get('preferred')
+if m in ('cubic', 'quintic') and m in j:
+    q = j[m]; s = q['scale']
+    if m == 'quintic': print(f\"--model quintic --eps {q['eps'] / s**4:.6g} --sigma {q['sigma'] / s**6:.6g}\")
+    else: print(f\"--model cubic --eps {q['eps'] / s**2:.6g} --eta {q['eta'] / s**4:.6g}\")")
+  [[ -n $args ]] || continue
+  name=$(basename "${mle%.mle.json}")
+  # shellcheck disable=SC2086
+  "$bin" continuum amplitude $args --scheme split --dt 0.05 --time 4000 --realisations 2000 --seed 1 \
+    --out "$cont/amplitude_$name.h5" --quiet
+done
+echo "== Swift-Hohenberg: one unstable mode, and the particles' box (L = l_x = 50, k_c = 2 pi / 50)"
+"$bin" continuum sh configs/continuum/sh_single_mode.toml --out "$cont/sh.h5" --quiet
+"$bin" continuum sh configs/continuum/sh_particle_box.toml --out "$cont/sh_box.h5" --quiet
+echo "done: $doc"
