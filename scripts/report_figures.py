@@ -227,7 +227,9 @@ def fig_ps(d, outdir, written):
         title = name + (f", eps = {eps:+.3f}" if isinstance(eps, (int, float)) else "")
         r = dist.get(spec, {})
         if isinstance(r.get("noise_floor"), (int, float)):
-            title += f"\nL1 floor {r['noise_floor']:.2f}"
+            lo = r.get("noise_floor_all")
+            title += f"\nL1 floor {lo:.2f}-{r['noise_floor']:.2f}" if isinstance(lo, (int, float)) else \
+                f"\nL1 floor {r['noise_floor']:.2f}"
             for k, lab in (("exact_cubic", "cubic"), ("exact_quintic", "quintic"), ("langevin_L1", "Langevin")):
                 if isinstance(r.get(k), (int, float)):
                     title += f", {lab} {r[k]:.2f}"

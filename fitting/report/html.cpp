@@ -271,7 +271,9 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
     for (const auto& r : d["ps"]["distances"]) {
       std::vector<std::string> row{short_input(r["input"].get<std::string>()),
                                    num(r.value("eps_point", json()), "{:.3g}"), num(r["n_eff"], "{:.0f}"),
-                                   num(r["noise_floor"], "{:.3f}"), num(r.value("exact_cubic", json()), "{:.3f}"),
+                                   num(r.value("noise_floor_all", json()), "{:.3f}") + " &ndash; " +
+                                       num(r["noise_floor"], "{:.3f}"),
+                                   num(r.value("exact_cubic", json()), "{:.3f}"),
                                    num(r.value("exact_quintic", json()), "{:.3f}")};
       row.push_back(r.contains("langevin_L1")
                         ? num(r["langevin_L1"], "{:.3f}") + " (" + r["langevin_model"].get<std::string>() + ")"
@@ -284,15 +286,18 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
       }
       rows.push_back(row);
     }
-    std::vector<std::string> head{"samples", "&epsilon; of the point", "n<sub>eff</sub>", "noise floor",
+    std::vector<std::string> head{"samples", "&epsilon; of the point", "n<sub>eff</sub>", "noise floor (n &ndash; n<sub>eff</sub>)",
                                   "exact P<sub>s</sub>, cubic MLE", "exact P<sub>s</sub>, quintic MLE",
                                   "Langevin at the preferred MLE"};
     for (const auto& f : sh_files) head.push_back("SH " + short_input(f) + " (units of the mean)");
     pg.table(head, rows);
     pg.p("L1 distance of each particle histogram of A<sub>c</sub>(t) to the descriptions beside it "
          "(0: identical, 2: disjoint), on the histogram's bins. The noise floor is the distance that "
-         "n<sub>eff</sub> independent samples give by chance alone; a distance near it says the "
-         "histogram cannot tell the two apart. The Langevin ensemble ran at the point's preferred MLE "
+         "sampling alone gives: with every sample independent (the lower value) and with "
+         "n<sub>eff</sub> independent samples from the blocking of the series' mean (the upper value; "
+         "a bin's count decorrelates faster than the slowest mode). A distance inside that range says "
+         "the histogram cannot tell the two apart. The exact P<sub>s</sub> are fitted to these very "
+         "samples, which lowers their distance further. The Langevin ensemble ran at the point's preferred MLE "
          "in units of the fit's scale s and is read as a = s r; Swift-Hohenberg has no mapping onto "
          "A<sub>c</sub>'s units and is compared in units of each one's mean (shape only). "
          "&ndash;: no fit, or no run at these parameters.");

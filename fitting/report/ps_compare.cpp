@@ -42,7 +42,10 @@ void compare_ps(json& ps) {
     json row{{"input", input}};
     const double n_eff = p.value("n_eff", 0.0);
     row["n_eff"] = n_eff;
+    // between the two: every sample independent (a lower bound), and n_eff from the blocking of
+    // the mean (an upper one: a bin's indicator decorrelates faster than the series' slowest mode)
     row["noise_floor"] = finite_or_null(l1_noise_floor(pe, pd, n_eff));
+    row["noise_floor_all"] = finite_or_null(l1_noise_floor(pe, pd, p.value("n", 0.0)));
     if (mle && mle->contains("eps_point")) row["eps_point"] = (*mle)["eps_point"];
     const json res = mle ? (*mle)["result"] : json::object();
     for (const char* model : {"cubic", "quintic"}) {

@@ -3,7 +3,8 @@
 // ps.mle): for each particle point, the L1 distance of its A_c histogram to the exact P_s at
 // its own maximum-likelihood parameters (each model), to the Langevin ensemble run at those
 // parameters, and to each Swift-Hohenberg run in units of each one's mean, beside the
-// distance sampling noise alone gives with the point's n_eff (ps_distance.hpp).
+// distance sampling noise alone gives (ps_distance.hpp): with every sample independent (a lower
+// bound) and with the point's n_eff from the blocking of its mean (an upper bound).
 //
 // A Langevin file belongs to a point when it records the point's preferred model and its MLE
 // in units of the fit's scale s (eps' / s^(2m), D' / s^(2m+2), as scripts/paper_narrow.sh runs

@@ -407,6 +407,7 @@ void gather_ps(const Scene& sc, json& out) {
       out["ps"]["histograms"].push_back({{"label", "particles (" + spec + ")"},
                                          {"source", "particles"},
                                          {"input", spec},
+                                         {"n", r.size()},
                                          {"n_eff", n_eff},
                                          {"edges", h.edges},
                                          {"density", h.density()}});
