@@ -112,6 +112,9 @@ CorrelationFit fit_exponential_tail(std::span<const double> tau, std::span<const
   fit.floor = floor;
   std::size_t lo = 1;
   while (lo < F.size() && !(F[lo] < w.fit_hi)) ++lo;
+  // a dip below the floor inside the quick decay (one drive period's anticorrelation) is not
+  // the tail's end; the tail starts after it (no further than two lags)
+  for (int k = 0; k < 2 && lo < F.size() && !(F[lo] >= floor && F[lo] > 0); ++k) ++lo;
   std::size_t hi = lo;  // exclusive
   while (hi < F.size() && F[hi] >= floor && F[hi] > 0) ++hi;
   double c0 = 0, c1 = 0, cov11 = 0;

@@ -15,7 +15,11 @@
 // tau_v: from F_v ~ exp(-tau / tau_v) on its long-time decay ("an initial quick,
 // power-law-like decay followed by a slower exponential decrease", sec:ConvectionTransient),
 // a least-squares line through ln F_v (GSL gsl_fit_linear) on the fit window:
-//   start: the first lag >= 1 where F_v < fit_hi; then the line is fitted and the start moved
+//   start: the first lag >= 1 where F_v < fit_hi, moved past at most two lags below the floor
+//          (within the quick decay a lag of one drive period can fall below it, even below
+//          zero: at A = 0.2, Gamma = A omega^2 ~ 200, the bed's flights alternate between
+//          successive periods, and F_v at one period was -0.0007 against 0.017 at two, at
+//          omega = 32.2); then the line is fitted and the start moved
 //          on while F_v there exceeds the fitted tail by more than the fraction tail_excess
 //          (the quick decay adds to the tail: it lies above the tail's extrapolation);
 //   end:   the last lag before F_v first falls below the floor max(fit_lo, noise_sigmas x

@@ -75,6 +75,26 @@ TEST(VelocityCorrelation, FitSkipsTheQuickDecay) {
   EXPECT_TRUE(std::isnan(fit_exponential_tail(tau, F, {0.5, 0.05, 0.1, 0.0}).tau_v));
 }
 
+// At Gamma ~ 200 the bed's flights alternate between successive drive periods: with one-period
+// windows F_v at the first lag can be negative (-0.0007 at omega = 32.2, 5000 time units) while
+// the slow tail (0.017 at two periods) decays exponentially. The tail must still be found.
+TEST(VelocityCorrelation, AnticorrelatedFirstLagDoesNotEndTheTail) {
+  std::vector<double> tau, F;
+  const double dt = 0.2;
+  for (int m = 0; m < 300; ++m) {
+    tau.push_back(dt * m);
+    F.push_back(m == 0 ? 1.0 : m == 1 ? -0.001 : 0.02 * std::exp(-dt * m / 2.5));
+  }
+  const auto fit = fit_exponential_tail(tau, F, {0.5, 0.005, 0.1, 0.0});
+  EXPECT_NEAR(fit.tau_v, 2.5, 1e-9);
+  EXPECT_NEAR(fit.window_lo, 2 * dt, 1e-12);
+  // no tail at all (F_v at the noise from the first lag): still none, not a fit to noise
+  std::vector<double> G(F.size(), 0.0);
+  G[0] = 1.0;
+  for (std::size_t m = 1; m < G.size(); ++m) G[m] = (m % 7 == 3) ? 0.006 : 0.001;
+  EXPECT_TRUE(std::isnan(fit_exponential_tail(tau, G, {0.5, 0.005, 0.1, 0.0}).tau_v));
+}
+
 // Fast + slow AR(1) signals: F(m) = qf rf^m + qs rs^m exactly (m >= 1). The window ends at
 // the estimated noise floor, and tau_v is the slow time.
 TEST(VelocityCorrelation, TwoTimeSignalGivesTheSlowTime) {
