@@ -48,8 +48,43 @@ AmplitudeData amplitude_data(const DataTable& table_in, const DataSelection& sel
   d.x = table->col(xcol);
   d.A = table->col(acol);
   if (!ecol.empty()) d.A_err = table->col(ecol);
+  if (table->has("seed_index")) d = merge_seeds(d);
   validate(d);
   return d;
+}
+
+// A sweep summary lists each seed of a point as a row (its `seed_index` column says so): the
+// point's <A_c> is the mean over its seeds. Its error is the larger of the seeds' own errors
+// combined, sqrt(sum e_i^2) / n, and their scatter, sd / sqrt(n): near threshold two seeds can
+// sit in different states (rolls, or none, for 5000 time units), which no single run's blocks
+// see.
+AmplitudeData merge_seeds(const AmplitudeData& in) {
+  std::vector<std::size_t> idx(in.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return in.x[a] < in.x[b]; });
+  AmplitudeData out;
+  out.abscissa = in.abscissa;
+  out.origin = in.origin;
+  for (std::size_t k = 0; k < idx.size();) {
+    std::size_t e = k;
+    while (e < idx.size() && in.x[idx[e]] == in.x[idx[k]]) ++e;
+    const double n = static_cast<double>(e - k);
+    double sum = 0, sq = 0, err2 = 0;
+    for (std::size_t j = k; j < e; ++j) {
+      sum += in.A[idx[j]];
+      if (in.weighted()) err2 += in.A_err[idx[j]] * in.A_err[idx[j]];
+    }
+    const double mean = sum / n;
+    for (std::size_t j = k; j < e; ++j) sq += (in.A[idx[j]] - mean) * (in.A[idx[j]] - mean);
+    out.x.push_back(in.x[idx[k]]);
+    out.A.push_back(mean);
+    if (in.weighted()) {
+      const double scatter = n > 1 ? std::sqrt(sq / (n - 1)) / std::sqrt(n) : 0.0;
+      out.A_err.push_back(std::max(std::sqrt(err2) / n, scatter));
+    }
+    k = e;
+  }
+  return out;
 }
 
 AmplitudeData load_amplitude_data(const std::filesystem::path& path, const DataSelection& sel) {

@@ -33,7 +33,11 @@ struct DataSelection {
 
 // Column names accepted for each role (the first present wins):
 //   eps: "eps";  omega: "omega";  A: "A", "A_c_mean";  A_err: "A_err", "A_c_err".
+// A table with a `seed_index` column (a sweep summary) has its seeds of one point averaged
+// (merge_seeds); elsewhere a repeated abscissa is an error.
 AmplitudeData amplitude_data(const DataTable& table, const DataSelection& sel);
+// Rows with equal x merged: mean A, error max(sqrt(sum e_i^2) / n, sd / sqrt(n)).
+AmplitudeData merge_seeds(const AmplitudeData& d);
 AmplitudeData load_amplitude_data(const std::filesystem::path& path, const DataSelection& sel);
 
 // Throws InputError naming `origin`, the row and the value for the first invalid entry.

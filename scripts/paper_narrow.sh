@@ -10,11 +10,18 @@
 # The comparison page is then
 #   leidenfrost compare configs/reports/paper_narrow.toml --out out/paper/narrow/report
 #
-#   scripts/paper_narrow.sh ebc [RUNS_DIR] [BIN]
+#   scripts/paper_narrow.sh [--no-sweep] ebc [RUNS_DIR] [BIN]
+# --no-sweep: take RUNS_DIR/narrow_B as it stands (a sweep still running there, or one run
+# with other settings, e.g. --set sweep.near.seeds=1); the summary must exist.
 # RUNS_DIR holds the run files (about 10 GB a boundary; default out/paper); the sweep costs
 # about 2.6 core-hours a boundary on the project's 2-core VM (docs/validation/paper/).
 set -euo pipefail
-b=${1:?usage: scripts/paper_narrow.sh ebc|pbc [RUNS_DIR] [BIN]}
+sweep_too=1
+if [[ ${1:-} == --no-sweep ]]; then
+  sweep_too=0
+  shift
+fi
+b=${1:?usage: scripts/paper_narrow.sh [--no-sweep] ebc|pbc [RUNS_DIR] [BIN]}
 runs=${2:-out/paper}
 bin=${3:-build/bin/leidenfrost}
 case $b in ebc | pbc) ;; *) echo "boundary must be ebc or pbc (is '$b')" >&2; exit 2 ;; esac
@@ -24,8 +31,13 @@ sweep=$runs/narrow_$b
 cont=$runs/narrow_continuum
 mkdir -p "$doc/points" "$cont"
 
-echo "== sweep $plan -> $sweep"
-"$bin" granular sweep "$plan" --out "$sweep"
+if [[ $sweep_too == 1 ]]; then
+  echo "== sweep $plan -> $sweep"
+  "$bin" granular sweep "$plan" --out "$sweep"
+elif [[ ! -f $sweep/summary.csv ]]; then
+  echo "--no-sweep: no summary in $sweep" >&2
+  exit 2
+fi
 cp "$sweep/summary.csv" "$sweep/transition.csv" "$doc/"
 
 echo "== the P_s points: A_c(t) and S(k), below, near and above threshold"

@@ -87,6 +87,29 @@ TEST(DataTable, BadInputIsNamed) {
   EXPECT_THROW(DataTable::load("/nonexistent/file.csv"), InputError);
 }
 
+// A sweep summary's seeds of one point: mean, and the larger of the combined errors and the
+// seeds' scatter (by hand: seeds 0.2 and 0.3 with errors 0.01: sqrt(2e-4)/2 = 0.0071 against
+// sd/sqrt(2) = 0.0707/1.414 = 0.05).
+TEST(DataTable, SweepSeedsOfOnePointAreAveraged) {
+  const auto d = amplitude_data(DataTable::from_csv_text("eps,A_c_mean,A_c_err,seed_index\n"
+                                                         "0.2,0.4,0.02,0\n0.1,0.2,0.01,0\n0.1,0.3,0.01,1\n",
+                                                         "summary"),
+                                {});
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.x[0], 0.1);
+  EXPECT_NEAR(d.A[0], 0.25, 1e-15);
+  EXPECT_NEAR(d.A_err[0], 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(d.x[1], 0.2);
+  EXPECT_NEAR(d.A[1], 0.4, 1e-15);
+  EXPECT_NEAR(d.A_err[1], 0.02, 1e-15);
+  // seeds that agree: their own errors, combined
+  const auto e = amplitude_data(DataTable::from_csv_text("eps,A,A_err,seed_index\n0.1,0.2,0.03,0\n0.1,0.2,0.04,1\n"
+                                                         "0.2,0.3,0.01,0\n",
+                                                         "summary"),
+                                {});
+  EXPECT_NEAR(e.A_err[0], 0.025, 1e-15);
+}
+
 TEST(DataTable, Hdf5SweepSummaryByColumnName) {
   const auto path = tmpdir() / "summary.h5";
   {
