@@ -45,19 +45,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   list(APPEND LF_WARNINGS -Wno-restrict)
 endif()
 
-# Version and git revision, baked in at configure time.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE LF_GIT_REV
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE LF_GIT_DIRTY
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT LF_GIT_REV)
-  set(LF_GIT_REV "unknown")
-elseif(LF_GIT_DIRTY)
-  set(LF_GIT_REV "${LF_GIT_REV}-dirty")
-endif()
-configure_file(common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/version.hpp @ONLY)
+# Version and git revision: written at configure time and refreshed at every build
+# (cmake/git_revision.cmake), so that a binary built after a commit records that commit.
+set(LF_VERSION_ARGS -DSRC=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/common/version.hpp.in
+    -DOUT=${CMAKE_BINARY_DIR}/generated/common/version.hpp -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${LF_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake)
+add_custom_target(lf_git_revision
+  COMMAND ${CMAKE_COMMAND} ${LF_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/common/version.hpp
+  COMMENT "git revision into version.hpp")
 
 # lf_library(NAME DIR [DEPS ...]): every .cpp under DIR (recursively) is one library,
 # so a new observer or scheme is one new file and nothing else, and a new boundary one new
@@ -79,6 +75,7 @@ endfunction()
 lf_library(lf_common common
   tomlplusplus::tomlplusplus hdf5::hdf5 hdf5::hdf5_hl nlohmann_json::nlohmann_json
   fmt::fmt spdlog::spdlog Threads::Threads)
+add_dependencies(lf_common lf_git_revision)
 lf_library(lf_stationary continuum/stationary lf_common GSL::gsl)
 lf_library(lf_sh continuum/sh lf_common lf_stationary PkgConfig::FFTW3
   SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial Eigen3::Eigen)
@@ -89,6 +86,7 @@ lf_library(lf_fitting fitting lf_common lf_stationary GSL::gsl Eigen3::Eigen)
 # The one program.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(leidenfrost ${app_srcs})
+add_dependencies(leidenfrost lf_git_revision)
 target_compile_options(leidenfrost PRIVATE ${LF_WARNINGS})
 target_link_libraries(leidenfrost PRIVATE lf_common lf_stationary lf_sh lf_langevin
   lf_granular lf_fitting CLI11::CLI11)
