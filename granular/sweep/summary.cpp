@@ -59,8 +59,14 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     return std::tuple(a.value("boundary", ""), num(a, "omega"), a.value("seed_index", 0)) <
            std::tuple(b.value("boundary", ""), num(b, "omega"), b.value("seed_index", 0));
   });
-  // <C>(omega) per boundary and reading, averaged over seeds
+  // <C>(omega) per boundary and reading, averaged over seeds; and every run's own field C
   std::map<std::string, std::map<std::string, std::map<double, std::pair<double, int>>>> curve;
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> runs;
+  for (const auto& r : rows) {
+    auto& [rw, rc] = runs[r.value("boundary", "")];
+    rw.push_back(num(r, "omega"));
+    rc.push_back(num(r, "C_mean"));
+  }
   for (const auto& r : rows)
     for (const auto& [reading, col] : kReadings) {
       const double c = num(r, col);
@@ -71,7 +77,7 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     }
   nlohmann::json tr = nlohmann::json::object();
   std::string comments,
-      tcsv = "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from\n";
+      tcsv = "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi\n";
   for (const auto& [b, readings] : curve) {
     nlohmann::json tb = {{"A", A}};
     for (const auto& [reading, col] : kReadings) {
@@ -83,13 +89,22 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
         }
       tb[reading] = transition_json(estimate_transition(w, c, A));
     }
-    // eps: the paper's two-line omega_c (field reading, then the time reading), the crossing last
+    // eps: where runs sit in either state, the centre of the bistable band (the two-line
+    // construction assumes one steep transient, transition.hpp); else the paper's two-line
+    // omega_c (field reading, then the time reading), the crossing last
+    const StateBand band = state_band(runs[b].first, runs[b].second);
+    tb["band_lo"] = band.bistable() ? band.lo : kNaN;
+    tb["band_hi"] = band.bistable() ? band.hi : kNaN;
     double wc = kNaN;
     std::string from = "none";
+    if (band.bistable()) {
+      wc = 0.5 * (band.lo + band.hi);
+      from = "field bistable band";
+    }
     for (const auto& [src, key] : {std::pair{"field", "omega_c_lines"}, {"time", "omega_c_lines"},
                                    {"field", "omega_cross"}, {"time", "omega_cross"}}) {
       const double v = num(tb[src], key);
-      if (std::isfinite(v)) {
+      if (std::isfinite(v) && !std::isfinite(wc)) {
         wc = v;
         from = fmt::format("{} {}", src, std::string(key) == "omega_c_lines" ? "two-line" : "crossing");
         break;
@@ -104,10 +119,14 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
                               "delta_omega = {:.6g}); <C>_t = A omega at {:.6g}; A = {}\n",
                               b, reading, col, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
                               num(t, "delta_omega"), num(t, "omega_cross"), A);
-      tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", b, reading, A,
+      tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g}\n", b, reading, A,
                           num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"), num(t, "delta_omega"),
-                          num(t, "omega_cross"), from.rfind(reading, 0) == 0 ? from : "");
+                          num(t, "omega_cross"), from.rfind(reading, 0) == 0 ? from : "", num(tb, "band_lo"),
+                          num(tb, "band_hi"));
     }
+    if (band.bistable())
+      comments += fmt::format("# {}: runs in either state (rolls or none) from omega = {:.6g} to {:.6g}\n", b,
+                              band.lo, band.hi);
     comments += fmt::format("# {}: eps from the {} omega_c = {:.6g}\n", b, from, wc);
   }
   for (auto& r : rows) {

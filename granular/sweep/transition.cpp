@@ -1,5 +1,6 @@
 #include "granular/sweep/transition.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -60,6 +61,29 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
   t.delta_omega = t.omega_2 - t.omega_1;
   t.omega_c_lines = 0.5 * (t.omega_1 + t.omega_2);
   return t;
+}
+
+StateBand state_band(std::span<const double> omega, std::span<const double> C) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  StateBand b{false, kNaN, kNaN};
+  std::vector<std::pair<double, double>> runs;  // (C, omega) of the runs with C > 0
+  for (std::size_t i = 0; i < omega.size() && i < C.size(); ++i)
+    if (std::isfinite(C[i]) && C[i] > 0 && std::isfinite(omega[i])) runs.emplace_back(C[i], omega[i]);
+  if (runs.size() < 2) return b;
+  std::sort(runs.begin(), runs.end());
+  std::size_t cut = 0;  // the upper state starts at runs[cut]
+  double gap = 0;
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    const double g = std::log(runs[i].first / runs[i - 1].first);
+    if (g > gap) gap = g, cut = i;
+  }
+  if (!(gap >= std::log(2.0))) return b;
+  b.two_states = true;
+  b.lo = runs[cut].second;
+  b.hi = runs[0].second;
+  for (std::size_t i = cut; i < runs.size(); ++i) b.lo = std::min(b.lo, runs[i].second);
+  for (std::size_t i = 0; i < cut; ++i) b.hi = std::max(b.hi, runs[i].second);
+  return b;
 }
 
 }  // namespace lf::granular::sweep

@@ -21,4 +21,21 @@ struct Transition {
 // omega ascending.
 Transition estimate_transition(std::span<const double> omega, std::span<const double> C, double amplitude);
 
+// Bistability. The construction above assumes <C>(omega) rises through one steep transient
+// ("the intersection of the initial and final linear behaviors with the increasing transient
+// behaviour", Sec. sec:ConvectionIntensity). Near threshold a run can instead stay in either
+// state for its whole length (the Leidenfrost state, or rolls): then the runs' C fall in two
+// clusters with nothing between them, and a least-squares middle line through them means
+// nothing. The clusters: the runs sorted by C split at the largest gap of ln C, taken as two
+// states when that gap is at least a factor 2 (between the states the narrow sweeps show a
+// factor 4; within either, neighbours differ by less than 1.3). The band where both states
+// occur is [lo, hi] = [the lowest omega of a run in the upper state, the highest omega of a run
+// in the lower]; it is bistable when lo < hi. One value per run (seeds apart), any order.
+struct StateBand {
+  bool two_states = false;
+  double lo = 0, hi = 0;   // NaN without two states
+  bool bistable() const { return two_states && lo < hi; }
+};
+StateBand state_band(std::span<const double> omega, std::span<const double> C);
+
 }  // namespace lf::granular::sweep

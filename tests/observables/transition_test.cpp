@@ -120,6 +120,50 @@ TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
   std::ifstream f(dir / "transition.csv");
   std::string header;
   std::getline(f, header);
-  EXPECT_EQ(header, "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from");
+  EXPECT_EQ(header, "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi");
   std::filesystem::remove_all(dir);
+}
+
+// Bistable runs: below 32.8 every run is in the Leidenfrost state (C ~ 0.03 A omega), above 33.6
+// every run has rolls (C ~ 0.2 A omega), between them runs fall in either state. The band is
+// [the first run with rolls, the last without] and eps refers to its centre.
+TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
+  const double A = 0.2;
+  std::vector<nlohmann::json> rows;
+  auto add = [&](double w, int seed, bool rolls) {
+    const double c = (rolls ? 0.2 + 0.01 * (w - 33.0) : 0.03 + 0.001 * (w - 30.0)) * A * w;
+    rows.push_back({{"omega", w}, {"boundary", "ebc"}, {"seed_index", seed}, {"C_mean", c}, {"C_t_mean", 4.0 * c}});
+  };
+  for (double w : {30.0, 31.0, 32.0, 32.5}) add(w, 0, false);
+  add(32.8, 0, true);   // the first run with rolls
+  add(32.8, 1, false);
+  add(33.0, 0, false);
+  add(33.2, 0, true);
+  add(33.55, 0, false);  // the last run without
+  for (double w : {33.6, 34.0, 35.0, 36.0, 38.0}) add(w, 0, true);
+  const auto dir = std::filesystem::temp_directory_path() / "lf_summary_band_test";
+  std::filesystem::remove_all(dir);
+  const auto s = lf::granular::sweep::write_summary(rows, A, dir);
+  const auto& t = s["transitions"]["ebc"];
+  EXPECT_EQ(t["eps_from"], "field bistable band");
+  EXPECT_DOUBLE_EQ(t["band_lo"].get<double>(), 32.8);
+  EXPECT_DOUBLE_EQ(t["band_hi"].get<double>(), 33.55);
+  EXPECT_NEAR(t["omega_c_eps"].get<double>(), 0.5 * (32.8 + 33.55), 1e-12);
+  for (const auto& r : s["rows"])
+    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - 33.175) / 33.175, 1e-12);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Transition, StateBandNeedsTwoSeparatedStatesAndAnOverlap) {
+  using lf::granular::sweep::state_band;
+  // one smooth branch: no two states
+  EXPECT_FALSE(state_band(std::vector<double>{30, 31, 32, 33}, std::vector<double>{0.1, 0.12, 0.15, 0.19}).two_states);
+  // a clean jump between neighbours: two states, no overlap, so not bistable
+  const auto j = state_band(std::vector<double>{30, 31, 32, 33}, std::vector<double>{0.1, 0.11, 0.5, 0.55});
+  EXPECT_TRUE(j.two_states);
+  EXPECT_FALSE(j.bistable());
+  EXPECT_DOUBLE_EQ(j.lo, 32.0);
+  EXPECT_DOUBLE_EQ(j.hi, 31.0);
+  // the gap must be a factor 2: 0.1 -> 0.19 is one state
+  EXPECT_FALSE(state_band(std::vector<double>{30, 31}, std::vector<double>{0.1, 0.19}).two_states);
 }
