@@ -29,6 +29,11 @@ def rows_of(path):
         return list(csv.DictReader(l for l in fh if not l.startswith("#")))
 
 
+def tau(w, r):
+    t = num(w * float(r["tau_v"]), "{:.1f}")
+    return t if t == "–" else f"{t} ± {num(w * float(r['tau_v_err']), '{:.1f}')}"
+
+
 def points(d):
     rows = rows_of(os.path.join(d, "summary.csv"))
     print("| ω | seed | ε | C* | ⟨C(t)⟩/Aω | ωτ_v | resolved | k_c | S_m | ⟨A_c⟩ | ⟨A_lx⟩ | ⟨A_w⟩ | wall s |")
@@ -36,8 +41,7 @@ def points(d):
     for r in rows:
         w = float(r["omega"])
         print(f"| {w:g} | {r['seed_index']} | {num(r['eps'], '{:+.4f}')} | {num(r['C_star'], '{:.3f}')} "
-              f"| {num(r['C_t_star'], '{:.3f}')} | {num(w * float(r['tau_v']), '{:.1f}')} ± "
-              f"{num(w * float(r['tau_v_err']), '{:.1f}')} | {'yes' if r['tau_v_resolved'] == '1' else 'no'} "
+              f"| {num(r['C_t_star'], '{:.3f}')} | {tau(w, r)} | {'yes' if r['tau_v_resolved'] == '1' else 'no'} "
               f"| {num(r['k_c'], '{:.4f}')} | {num(r['S_m'], '{:.2f}')} | {num(r['A_c_mean'], '{:.4f}')} "
               f"| {num(r['A_lx_mean'], '{:.4f}')} | {num(r['A_w_mean'], '{:.4f}')} | {num(r['wall_seconds'], '{:.0f}')} |")
     total = sum(float(r["wall_seconds"]) for r in rows)
