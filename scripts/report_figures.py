@@ -203,7 +203,9 @@ def fig_ps(d, outdir, written):
         ax.stairs(p * m, e / m, color="C0", lw=1.6, label="particles A_c(t)")
         spec = h.get("input", "")
         mle = mles.get(spec, {})
-        pref = mle.get("result", {}).get("preferred", "")
+        res = mle.get("result", {})
+        fitted = [m for m in ("cubic", "quintic") if m in res]
+        pref = res.get("preferred") or (fitted[0] if len(fitted) == 1 else "")
         for c in curves:
             if c.get("input") != spec:
                 continue
@@ -223,7 +225,9 @@ def fig_ps(d, outdir, written):
                 ax.stairs(sp * ms, se / ms, color=["0.45", "0.7"][j % 2], lw=1.0, ls=":",
                           label=f"SH {S.get('file', S['label']).split('/')[-1]} (own mean)")
         eps = mle.get("eps_point")
-        name = spec.split("/")[-1].split(":")[0]
+        # the point's own name: a run directory's files share their base name (RUN.analysis.h5)
+        parts_ = spec.split(":")[0].split("/")
+        name = "/".join(parts_[-2:]) if parts_[-1].startswith("RUN.") and len(parts_) > 1 else parts_[-1]
         title = name + (f", eps = {eps:+.3f}" if isinstance(eps, (int, float)) else "")
         r = dist.get(spec, {})
         if isinstance(r.get("noise_floor"), (int, float)):
@@ -233,7 +237,7 @@ def fig_ps(d, outdir, written):
             for k, lab in (("exact_cubic", "cubic"), ("exact_quintic", "quintic"), ("langevin_L1", "Langevin")):
                 if isinstance(r.get(k), (int, float)):
                     title += f", {lab} {r[k]:.2f}"
-        if not pref:
+        if not fitted:
             title += "\n(no interior maximum: no MLE)"
         ax.set_title(title, fontsize=8)
         ax.set_xlim(0, 3.0)

@@ -401,9 +401,9 @@ void gather_ps(const Scene& sc, json& out) {
       const auto r = load_samples(parsed);
       // A_c(t) is a time series: its errors count n_eff = var / (blocking error)^2 samples
       const double n_eff = effective_samples(r);
-      const auto fits = fit_sample_models(r, models, spec, n_eff);
       const auto h = histogram_from_zero(r, static_cast<std::size_t>(std::clamp(
                                                 static_cast<int>(std::sqrt(double(r.size()))), 10, 80)));
+      // the histogram is drawn even where no model has a maximum-likelihood fit
       out["ps"]["histograms"].push_back({{"label", "particles (" + spec + ")"},
                                          {"source", "particles"},
                                          {"input", spec},
@@ -411,6 +411,7 @@ void gather_ps(const Scene& sc, json& out) {
                                          {"n_eff", n_eff},
                                          {"edges", h.edges},
                                          {"density", h.density()}});
+      const auto fits = fit_sample_models(r, models, spec, n_eff);
       json mle{{"input", spec}, {"result", to_json(fits)}};
       // The P_s families are closed under r = lambda a (quintic: eps' = eps lambda^4, cubic:
       // eps' = eps lambda^2): the MLE's eps' against the point's own eps gives lambda.
