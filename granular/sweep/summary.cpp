@@ -100,14 +100,15 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     if (band.bistable()) {
       wc = 0.5 * (band.lo + band.hi);
       from = "field bistable band";
-    }
-    for (const auto& [src, key] : {std::pair{"field", "omega_c_lines"}, {"time", "omega_c_lines"},
-                                   {"field", "omega_cross"}, {"time", "omega_cross"}}) {
-      const double v = num(tb[src], key);
-      if (std::isfinite(v) && !std::isfinite(wc)) {
-        wc = v;
-        from = fmt::format("{} {}", src, std::string(key) == "omega_c_lines" ? "two-line" : "crossing");
-        break;
+    } else {
+      for (const auto& [src, key] : {std::pair{"field", "omega_c_lines"}, {"time", "omega_c_lines"},
+                                     {"field", "omega_cross"}, {"time", "omega_cross"}}) {
+        const double v = num(tb[src], key);
+        if (std::isfinite(v)) {
+          wc = v;
+          from = fmt::format("{} {}", src, std::string(key) == "omega_c_lines" ? "two-line" : "crossing");
+          break;
+        }
       }
     }
     tb["omega_c_eps"] = wc;
