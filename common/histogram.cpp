@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 
@@ -22,6 +24,13 @@ std::vector<double> histogram_density(std::span<const std::int64_t> counts, std:
   for (std::size_t i = 0; i < counts.size(); ++i)
     d[i] = static_cast<double>(counts[i]) / (n * (edges[i + 1] - edges[i]));
   return d;
+}
+
+double l1_noise_floor(std::span<const double> p, double n_eff) {
+  if (!(n_eff > 0)) return std::numeric_limits<double>::quiet_NaN();
+  double s = 0;
+  for (double q : p) s += std::sqrt(2.0 * std::clamp(q * (1.0 - q), 0.0, 0.25) / (std::numbers::pi * n_eff));
+  return s;
 }
 
 std::int64_t Histogram::total() const {

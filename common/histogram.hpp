@@ -34,6 +34,10 @@ Histogram histogram_from_zero(std::span<const double> x, std::size_t bins);
 // Bin index of v on uniform edges [lo, hi] with `bins` bins, the top edge closed; -1 below,
 // `bins` above. The single rule that every counter of the project uses.
 std::ptrdiff_t uniform_bin(double v, double lo, double hi, std::size_t bins);
+// The L1 distance a histogram of n_eff independent samples shows from its own law by chance
+// (expected value, normal limit of each bin's binomial fraction): sum_i sqrt(2 p_i (1 - p_i) /
+// (pi n_eff)) over the law's bin probabilities p_i (including any mass outside the bins).
+double l1_noise_floor(std::span<const double> bin_probabilities, double n_eff);
 // density_i = counts_i / (n * width_i), n = sum(counts) + below + above.
 std::vector<double> histogram_density(std::span<const std::int64_t> counts, std::span<const double> edges,
                                       std::int64_t below = 0, std::int64_t above = 0);

@@ -28,10 +28,9 @@ double l1_to_exact(const std::vector<std::int64_t>& counts, std::int64_t below, 
 
 double l1_noise_floor(const std::vector<double>& edges, const RadialReference& ref, double n_eff) {
   const std::vector<double> F = bin_probabilities(edges, ref);
-  auto term = [&](double p) { return std::sqrt(2.0 * std::max(0.0, p * (1 - p)) / (M_PI * n_eff)); };
-  double s = term(F.front()) + term(1.0 - F.back());
-  for (std::size_t i = 0; i + 1 < F.size(); ++i) s += term(F[i + 1] - F[i]);
-  return s;
+  std::vector<double> p{F.front(), 1.0 - F.back()};  // the mass below and above the bins
+  for (std::size_t i = 0; i + 1 < F.size(); ++i) p.push_back(F[i + 1] - F[i]);
+  return lf::l1_noise_floor(p, n_eff);
 }
 
 double kde_mode(const std::vector<std::int64_t>& fine, double lo, double hi) {

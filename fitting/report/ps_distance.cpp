@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include "common/histogram.hpp"
 
 namespace lf::fitting::report {
 
@@ -62,13 +63,9 @@ double l1_between(std::span<const double> edges_a, std::span<const double> densi
 
 double l1_noise_floor(std::span<const double> edges, std::span<const double> density, double n_eff) {
   check(edges, density);
-  if (!(n_eff > 0)) return std::numeric_limits<double>::quiet_NaN();
-  double s = 0;
-  for (std::size_t i = 0; i < density.size(); ++i) {
-    const double m = std::clamp(density[i] * (edges[i + 1] - edges[i]), 0.0, 1.0);
-    s += std::sqrt(2.0 * m * (1.0 - m) / (std::numbers::pi * n_eff));
-  }
-  return s;
+  std::vector<double> m(density.size());
+  for (std::size_t i = 0; i < density.size(); ++i) m[i] = std::clamp(density[i] * (edges[i + 1] - edges[i]), 0.0, 1.0);
+  return lf::l1_noise_floor(m, n_eff);
 }
 
 double histogram_mean(std::span<const double> edges, std::span<const double> density) {

@@ -20,10 +20,9 @@ double l1_to_distribution(std::span<const double> edges, std::span<const double>
 double l1_between(std::span<const double> edges_a, std::span<const double> density_a,
                   std::span<const double> edges_b, std::span<const double> density_b, double scale_b = 1.0);
 
-// The L1 distance expected from sampling noise alone, for a histogram of n_eff independent
-// samples of a law with bin masses m_i: sum_i sqrt(2 m_i (1 - m_i) / (pi n_eff)) (the mean
-// absolute deviation of each bin's binomial fraction, in the normal limit). A distance at or
-// below it says the histogram cannot tell the two apart.
+// The L1 distance expected from sampling noise alone (common/histogram.hpp's l1_noise_floor),
+// with this histogram's own bin masses standing for the law's. A distance at or below it says
+// the histogram cannot tell the two apart.
 double l1_noise_floor(std::span<const double> edges, std::span<const double> density, double n_eff);
 
 // The mean of |a| of a histogram (mass-weighted bin centres); NaN when it holds no mass.
