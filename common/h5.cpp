@@ -1,12 +1,15 @@
 #include "common/h5.hpp"
+#include "common/h5_heap_check.hpp"
 
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
 #include <fcntl.h>
+#include <unistd.h>
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <cstring>
 #include <functional>
@@ -630,6 +633,19 @@ std::string damaged(const fs::path& file, const std::string& name) {
   return fmt::format("'{}': dataset '{}' is damaged: its data fail the checksum or cannot be decoded",
                      file.string(), name);
 }
+// A dataset is read whole, so its claimed shape is checked before the buffer is made: a
+// damaged dataspace (the h5 fuzz target found /checkpoint/t claiming 7e16 doubles) must be
+// refused, not met with bad_alloc or the kernel's OOM killer. The limit is half this machine's
+// physical memory.
+void check_read_size(const fs::path& file, const std::string& name, std::size_t n, std::size_t element) {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  const double limit = pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 1e9;
+  const double bytes = static_cast<double>(n) * static_cast<double>(element);
+  if (bytes > limit)
+    throw InputError(fmt::format("'{}': dataset '{}' claims {} values ({:.3g} bytes), more than the limit for one "
+                                 "read, {:.3g} bytes (half this machine's memory): a damaged file?",
+                                 file.string(), name, n, bytes, limit));
+}
 hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
   if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
   return readable(H5Dopen2(file, name.c_str(), H5P_DEFAULT), r.path(), name);
@@ -647,9 +663,15 @@ std::vector<std::size_t> H5Reader::shape(const std::string& name) const {
   return {dims.begin(), dims.end()};
 }
 
-std::vector<double> H5Reader::real(const std::string& name) const {
+std::size_t H5Reader::count(const std::string& name, std::size_t element) const {
   std::size_t n = 1;
-  for (auto s : shape(name)) n *= s;
+  for (auto s : shape(name)) n = s != 0 && n > SIZE_MAX / s ? SIZE_MAX : n * s;
+  check_read_size(path_, name, n, element);
+  return n;
+}
+
+std::vector<double> H5Reader::real(const std::string& name) const {
+  const std::size_t n = count(name, sizeof(double));
   hid_t d = open_dataset(file_, *this, name);
   std::vector<double> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
@@ -661,8 +683,7 @@ std::vector<double> H5Reader::real(const std::string& name) const {
 }
 
 std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
-  std::size_t n = 1;
-  for (auto s : shape(name)) n *= s;
+  const std::size_t n = count(name, sizeof(std::int64_t));
   hid_t d = open_dataset(file_, *this, name);
   std::vector<std::int64_t> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
@@ -675,6 +696,12 @@ std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
 
 std::string H5Reader::string(const std::string& name) const {
   hid_t d = open_dataset(file_, *this, name);
+  try {
+    check_vlen_heap(file_, d, path_, name);  // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
   hid_t t = utf8_string_type();
   char* p = nullptr;
   const herr_t s = H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);

@@ -134,6 +134,9 @@ class H5Reader {
   double attr_real(const std::string& object, const std::string& name) const;
   bool has_attr(const std::string& object, const std::string& name) const;
   const std::filesystem::path& path() const { return path_; }
+  // The number of values of a dataset, after checking that reading it whole (element bytes
+  // each) fits the limit for one read; throws InputError naming the shape's bytes otherwise.
+  std::size_t count(const std::string& dataset, std::size_t element) const;
 
  private:
   std::filesystem::path path_;

@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "common/h5.hpp"
+#include "common/h5_heap_check.hpp"
 
 namespace lf {
 
@@ -49,6 +50,7 @@ void H5Writer::text_dataset(const std::string& name, const std::vector<std::stri
 
 std::vector<std::string> H5Reader::text(const std::string& name) const {
   if (!exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", path_.string(), name));
+  (void)count(name, sizeof(std::string) + sizeof(char*));  // a damaged shape is refused before any buffer
   const hid_t d = H5Dopen2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT);
   if (d < 0) throw InputError(fmt::format("'{}': cannot open dataset '{}'", path_.string(), name));
   const hid_t t = H5Dget_type(d), sp = H5Dget_space(d);
@@ -61,6 +63,15 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
     const hid_t mt = H5Tcopy(H5T_C_S1);
     H5Tset_cset(mt, H5Tget_cset(t));  // no ASCII <-> UTF-8 conversion
     if (H5Tis_variable_str(t) > 0) {
+      try {
+        check_vlen_heap(file_, d, path_, name);  // a damaged heap can hang libhdf5
+      } catch (...) {
+        H5Tclose(mt);
+        H5Sclose(sp);
+        H5Tclose(t);
+        H5Dclose(d);
+        throw;
+      }
       H5Tset_size(mt, H5T_VARIABLE);
       std::vector<char*> buf(n, nullptr);
       ok = n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0;

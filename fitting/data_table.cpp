@@ -55,24 +55,31 @@ bool parse_number(const std::string& s, double& v) {
   return end == s.c_str() + s.size();
 }
 
-// The names of the root group's datasets, in creation (else name) order.
+// The names of the root group's datasets, in name order. One pass of H5Literate in the
+// index's native order: H5Lget_name_by_idx would rebuild the group's whole link table for
+// each index (quadratic), and on a damaged dense link table its release frees garbage inside
+// libhdf5 1.10 (the h5 fuzz target, issue 17); nor is a damaged link count trusted as a bound.
+herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+
 std::vector<std::string> root_datasets(const std::filesystem::path& path) {
-  std::vector<std::string> names;
+  std::vector<std::string> links, names;
   H5E_auto2_t old_func = nullptr;
   void* old_data = nullptr;
   H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f >= 0) {
-    H5G_info_t info;
-    if (H5Gget_info(f, &info) >= 0)
-      for (hsize_t i = 0; i < info.nlinks; ++i) {
-        char buf[512];
-        if (H5Lget_name_by_idx(f, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT) < 0) continue;
-        H5O_info_t oi;
-        if (H5Oget_info_by_name2(f, buf, &oi, H5O_INFO_BASIC, H5P_DEFAULT) >= 0 && oi.type == H5O_TYPE_DATASET)
-          names.emplace_back(buf);
-      }
+    hsize_t at = 0;
+    H5Literate(f, H5_INDEX_NAME, H5_ITER_NATIVE, &at, collect_link, &links);
+    std::sort(links.begin(), links.end());
+    for (const auto& l : links) {
+      H5O_info_t oi;
+      if (H5Oget_info_by_name2(f, l.c_str(), &oi, H5O_INFO_BASIC, H5P_DEFAULT) >= 0 && oi.type == H5O_TYPE_DATASET)
+        names.push_back(l);
+    }
     H5Fclose(f);
   }
   H5Eset_auto2(H5E_DEFAULT, old_func, old_data);

@@ -2,7 +2,9 @@
 // (or every file of an input directory) is run once, so the crash inputs under
 // tests/fuzz/regressions/ are regression tests; with --seconds S it then mutates the
 // inputs (bit flips, byte edits, insertions, deletions, splices; a fixed seed) for S
-// seconds, a smoke run of the target. A crash aborts the process; ctest reports it.
+// seconds, a smoke run of the target. A crash aborts the process; ctest reports it. With
+// --keep FILE each mutated input is written to FILE before it runs, so a crash leaves it there
+// (the makings of a regression input).
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -51,11 +53,16 @@ void mutate(std::vector<std::uint8_t>& v, const std::vector<std::vector<std::uin
 
 int main(int argc, char** argv) {
   double seconds = 0;
+  std::string keep;
   std::vector<std::vector<std::uint8_t>> inputs;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--seconds" && a + 1 < argc) {
       seconds = std::stod(argv[++a]);
+      continue;
+    }
+    if (arg == "--keep" && a + 1 < argc) {
+      keep = argv[++a];
       continue;
     }
     const std::filesystem::path p(arg);
@@ -75,6 +82,10 @@ int main(int argc, char** argv) {
   while (std::chrono::steady_clock::now() < end) {
     auto v = inputs[g() % inputs.size()];
     mutate(v, inputs, g);
+    if (!keep.empty()) {
+      std::ofstream k(keep, std::ios::binary | std::ios::trunc);
+      k.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size()));
+    }
     LLVMFuzzerTestOneInput(v.data(), v.size());
     ++runs;
   }
