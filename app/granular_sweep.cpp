@@ -26,6 +26,7 @@ struct SweepCliOptions {
   std::string out;
   int workers = 0;
   bool dry_run = false;
+  bool summary_only = false;
 };
 
 int local_ranks() {
@@ -56,6 +57,7 @@ void sweep(const SweepCliOptions& o) {
   so.tuning = engine_tuning_from_environment();
   so.workers = o.workers;
   so.quiet = o.common.quiet;
+  so.summary_only = o.summary_only;
 #ifdef LF_HAVE_MPI
   // app/main.cpp initialises MPI when launched by mpirun (and finalises it).
   int mpi_on = 0;
@@ -106,6 +108,8 @@ void register_granular_sweep(CLI::App& granular) {
   cmd->add_option("--out", o->out, "output directory (overrides sweep.out)")->type_name("DIR");
   cmd->add_option("--workers", o->workers, "points run at once on this machine (0: every core)");
   cmd->add_flag("--dry-run", o->dry_run, "list the points and their seeds, run nothing");
+  cmd->add_flag("--summary-only", o->summary_only,
+                "run nothing: summarise the points finished so far (the rest count as missing)");
   add_common_options(cmd, o->common, true);
   cmd->callback([o] { sweep(*o); });
 }

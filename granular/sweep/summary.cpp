@@ -59,13 +59,14 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     return std::tuple(a.value("boundary", ""), num(a, "omega"), a.value("seed_index", 0)) <
            std::tuple(b.value("boundary", ""), num(b, "omega"), b.value("seed_index", 0));
   });
-  // <C>(omega) per boundary and reading, averaged over seeds; and every run's own field C
+  // <C>(omega) per boundary and reading, averaged over seeds; and every run's own S_m, which
+  // tells rolls from none whether they stand or drift (transition.hpp)
   std::map<std::string, std::map<std::string, std::map<double, std::pair<double, int>>>> curve;
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> runs;
   for (const auto& r : rows) {
     auto& [rw, rc] = runs[r.value("boundary", "")];
     rw.push_back(num(r, "omega"));
-    rc.push_back(num(r, "C_mean"));
+    rc.push_back(num(r, "S_m"));
   }
   for (const auto& r : rows)
     for (const auto& [reading, col] : kReadings) {
@@ -99,7 +100,7 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     std::string from = "none";
     if (band.bistable()) {
       wc = 0.5 * (band.lo + band.hi);
-      from = "field bistable band";
+      from = "bistable band (S_m)";
     } else {
       for (const auto& [src, key] : {std::pair{"field", "omega_c_lines"}, {"time", "omega_c_lines"},
                                      {"field", "omega_cross"}, {"time", "omega_cross"}}) {

@@ -125,7 +125,8 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
   out.points = plan.points.size();
   std::vector<const Point*> mine;
   for (const auto& p : plan.points)
-    if (static_cast<int>(p.index % static_cast<std::size_t>(opt.ranks)) == opt.rank) mine.push_back(&p);
+    if (!opt.summary_only && static_cast<int>(p.index % static_cast<std::size_t>(opt.ranks)) == opt.rank)
+      mine.push_back(&p);
   int workers = opt.workers > 0 ? opt.workers : plan.workers;
   if (workers <= 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   workers = std::max(1, std::min<int>(workers, static_cast<int>(mine.size())));

@@ -24,6 +24,9 @@ struct SweepOptions {
   std::function<void()> barrier;  // MPI_Barrier under MPI; nothing otherwise
   bool quiet = true;
   EngineTuning tuning;  // every point's (granular/engine_tuning.hpp)
+  // Run nothing: only the summary and transition table of the points finished so far (a
+  // sweep still running elsewhere, or one stopped early). Unfinished points count as missing.
+  bool summary_only = false;
 };
 
 struct SweepOutcome {

@@ -24,13 +24,21 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
 // Bistability. The construction above assumes <C>(omega) rises through one steep transient
 // ("the intersection of the initial and final linear behaviors with the increasing transient
 // behaviour", Sec. sec:ConvectionIntensity). Near threshold a run can instead stay in either
-// state for its whole length (the Leidenfrost state, or rolls): then the runs' C fall in two
-// clusters with nothing between them, and a least-squares middle line through them means
-// nothing. The clusters: the runs sorted by C split at the largest gap of ln C, taken as two
-// states when that gap is at least a factor 2 (between the states the narrow sweeps show a
-// factor 4; within either, neighbours differ by less than 1.3). The band where both states
-// occur is [lo, hi] = [the lowest omega of a run in the upper state, the highest omega of a run
-// in the lower]; it is bistable when lo < hi. One value per run (seeds apart), any order.
+// state for its whole length (the Leidenfrost state, or rolls): then the runs' order
+// parameter falls in two clusters with nothing between them, and a least-squares middle line
+// through them means nothing. The clusters: the runs sorted by the order parameter split at
+// the largest gap of its logarithm, taken as two states when that gap is at least a factor 2
+// (between the states the narrow sweeps show a factor 3-4; within either, neighbours differ
+// by less than 1.3). The band where both states occur is [lo, hi] = [the lowest omega of a
+// run in the upper state, the highest omega of a run in the lower]; it is bistable when
+// lo < hi. One value per run (seeds apart), any order.
+// The sweep summary classifies runs by S_m, not by C of the time-averaged field: with
+// periodic x the rolls drift, and "the lack of a fixed reference frame makes <n(x,t)>_t
+// homogeneous even in the buoyancy-driven convective state" (Sec. sec:StaticStructure), so a
+// drifting pattern's time-averaged v_z is flat too (narrow PBC at omega = 34.35: C* = 0.024, as
+// in the Leidenfrost state, with S_m = 5.4 and <A_c> = 0.023, as with rolls). S(k) is taken
+// from n^(k,t) - <n^(k,t)>_t at each time, which a drift does not wash out. With walls both
+// give the same band (narrow EBC: S_m <= 0.44 without rolls, >= 1.21 with them).
 struct StateBand {
   bool two_states = false;
   double lo = 0, hi = 0;   // NaN without two states

@@ -2,7 +2,8 @@
 # granular sweep on the tiny sweep (configs/sweeps/tiny.toml): the summary has exactly the
 # documented columns and one row per point; a second start skips every finished point;
 # a sweep stopped early (shorter duration) and extended from its checkpoints gives the
-# same summary as one run straight through (bit-identical trajectories and observables).
+# same summary as one run straight through (bit-identical trajectories and observables);
+# --summary-only summarises the finished points of a larger plan and runs none.
 set -eu
 bin=$1
 src=$2
@@ -10,6 +11,10 @@ d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/full" --json --workers 2 >"$d/full.json" 2>/dev/null
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/full" --json >"$d/again.json" 2>/dev/null
+# --summary-only: a plan with a third point, never run, is summarised from the two finished
+cp -r "$d/full" "$d/more"
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/more" --set 'sweep.omega=[30.0, 40.0, 50.0]' \
+  --summary-only --json >"$d/more.json" 2>/dev/null
 # stopped at t = 6, then extended to the sweep's 15
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/part" --set sweep.duration=6.0 --json >/dev/null 2>&1
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/part" --json >"$d/ext.json" 2>/dev/null
@@ -29,6 +34,12 @@ for r in rows:
     assert abs(float(r["C_star"]) - float(r["C_mean"]) / (0.1 * float(r["omega"]))) < 1e-8 * float(r["C_star"])
 a = json.load(open(f"{d}/again.json"))
 assert a["run_here"] == 0 and a["skipped_here"] == 2, a
+m = json.load(open(f"{d}/more.json"))
+assert (m["points"], m["finished"], m["missing"], m["run_here"]) == (3, 2, 1, 0), m
+import os
+assert not any("50" in n for n in os.listdir(f"{d}/more")), os.listdir(f"{d}/more")
+more = list(csv.DictReader([l for l in open(f"{d}/more/summary.csv") if not l.startswith("#")]))
+assert [r["omega"] for r in more] == [r["omega"] for r in rows] and [r["A_c_mean"] for r in more] == [r["A_c_mean"] for r in rows]
 e = json.load(open(f"{d}/ext.json"))
 assert e["resumed_here"] == 2, e
 ext = list(csv.DictReader([l for l in open(f"{d}/part/summary.csv") if not l.startswith("#")]))

@@ -124,15 +124,20 @@ TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
   std::filesystem::remove_all(dir);
 }
 
-// Bistable runs: below 32.8 every run is in the Leidenfrost state (C ~ 0.03 A omega), above 33.6
-// every run has rolls (C ~ 0.2 A omega), between them runs fall in either state. The band is
-// [the first run with rolls, the last without] and eps refers to its centre.
+// Bistable runs: below 32.8 every run is in the Leidenfrost state (S_m ~ 0.4), above 33.6
+// every run has rolls (S_m ~ 2-3), between them runs fall in either state. The band is
+// [the first run with rolls, the last without] and eps refers to its centre. Runs are told
+// apart by S_m, not by the time-averaged field's C: here the rolls of 33.2 and 34 drift (as
+// with periodic x), so their C is that of the Leidenfrost state, and they still count as rolls.
 TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
   const double A = 0.2;
   std::vector<nlohmann::json> rows;
   auto add = [&](double w, int seed, bool rolls) {
-    const double c = (rolls ? 0.2 + 0.01 * (w - 33.0) : 0.03 + 0.001 * (w - 30.0)) * A * w;
-    rows.push_back({{"omega", w}, {"boundary", "ebc"}, {"seed_index", seed}, {"C_mean", c}, {"C_t_mean", 4.0 * c}});
+    const bool drifting = rolls && (w == 33.2 || w == 34.0);
+    const double c = (rolls && !drifting ? 0.2 + 0.01 * (w - 33.0) : 0.03 + 0.001 * (w - 30.0)) * A * w;
+    const double sm = rolls ? 2.0 + 0.1 * (w - 33.0) : 0.4 + 0.005 * (w - 30.0);
+    rows.push_back({{"omega", w}, {"boundary", "ebc"}, {"seed_index", seed}, {"C_mean", c}, {"C_t_mean", 4.0 * c},
+                    {"S_m", sm}});
   };
   for (double w : {30.0, 31.0, 32.0, 32.5}) add(w, 0, false);
   add(32.8, 0, true);   // the first run with rolls
@@ -145,7 +150,7 @@ TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
   std::filesystem::remove_all(dir);
   const auto s = lf::granular::sweep::write_summary(rows, A, dir);
   const auto& t = s["transitions"]["ebc"];
-  EXPECT_EQ(t["eps_from"], "field bistable band");
+  EXPECT_EQ(t["eps_from"], "bistable band (S_m)");
   EXPECT_DOUBLE_EQ(t["band_lo"].get<double>(), 32.8);
   EXPECT_DOUBLE_EQ(t["band_hi"].get<double>(), 33.55);
   EXPECT_NEAR(t["omega_c_eps"].get<double>(), 0.5 * (32.8 + 33.55), 1e-12);
