@@ -11,8 +11,8 @@
 #   leidenfrost compare configs/reports/paper_narrow.toml --out out/paper/narrow/report
 #
 #   scripts/paper_narrow.sh [--no-sweep] ebc [RUNS_DIR] [BIN]
-# --no-sweep: take RUNS_DIR/narrow_B as it stands (a sweep still running there, or one run
-# with other settings, e.g. --set sweep.near.seeds=1); the summary must exist.
+# --no-sweep: summarise RUNS_DIR/narrow_B as it stands (`granular sweep --summary-only`: the
+# plan's points finished so far, e.g. with a sweep still running there).
 # RUNS_DIR holds the run files (about 10 GB a boundary; default out/paper); the sweep costs
 # about 2.6 core-hours a boundary on the project's 2-core VM (docs/validation/paper/).
 set -euo pipefail
@@ -34,16 +34,20 @@ mkdir -p "$doc/points" "$cont"
 if [[ $sweep_too == 1 ]]; then
   echo "== sweep $plan -> $sweep"
   "$bin" granular sweep "$plan" --out "$sweep"
-elif [[ ! -f $sweep/summary.csv ]]; then
-  echo "--no-sweep: no summary in $sweep" >&2
-  exit 2
+else
+  # the summary of the plan's points finished so far (the rest are listed as missing)
+  "$bin" granular sweep "$plan" --out "$sweep" --summary-only --quiet
 fi
 cp "$sweep/summary.csv" "$sweep/transition.csv" "$doc/"
 
 echo "== the P_s points: A_c(t) and S(k), below, near and above threshold"
 # The points the report shows (one seed each): the Leidenfrost branch (eps ~ -0.1), the
-# threshold, and three above it.
-for w in 30.5000 33.8500 35.0000 36.5000 38.0000 40.5000; do
+# threshold, and three above it; PBC's onset lies about 1.3 above EBC's.
+case $b in
+  ebc) points="30.5000 33.8500 35.0000 36.5000 38.0000 40.5000" ;;
+  pbc) points="30.5000 35.0000 35.5000 36.5000 38.0000 40.5000" ;;
+esac
+for w in $points; do
   p=$sweep/${b}_w${w}_s0/RUN.analysis.h5
   if [[ -f $p ]]; then /usr/bin/python3 scripts/point_samples.py "$p" "$doc/points/${b}_w${w}.h5"; fi
 done
@@ -76,6 +80,9 @@ if m in ('cubic', 'quintic') and m in j:
     --out "$cont/amplitude_$name.h5" --quiet
 done
 echo "== Swift-Hohenberg: one unstable mode, and the particles' box (L = l_x = 50, k_c = 2 pi / 50)"
-"$bin" continuum sh configs/continuum/sh_single_mode.toml --out "$cont/sh.h5" --quiet
-"$bin" continuum sh configs/continuum/sh_particle_box.toml --out "$cont/sh_box.h5" --quiet
+# (the same for both boundaries: run again only when the scene is newer than the run)
+for pair in sh_single_mode:sh sh_particle_box:sh_box; do
+  cfg=configs/continuum/${pair%%:*}.toml out=$cont/${pair##*:}.h5
+  if [[ ! -f $out || $cfg -nt $out ]]; then "$bin" continuum sh "$cfg" --out "$out" --quiet; fi
+done
 echo "done: $doc"

@@ -65,6 +65,10 @@ def transition(d):
         print(f"| {r['reading']} | {num(r['omega_c_lines'], '{:.3f}')} | {num(r['omega_1'], '{:.3f}')} "
               f"| {num(r['omega_2'], '{:.3f}')} | {num(r['delta_omega'], '{:.3f}')} "
               f"| {num(r['omega_cross'], '{:.3f}')} | {r['eps_from'] or ''} |")
+    lo, hi = (float(rows[0].get(k, "nan") or "nan") for k in ("band_lo", "band_hi"))
+    if rows and math.isfinite(lo) and math.isfinite(hi):
+        print(f"\nBistable band (runs classified by S_m): [{lo:g}, {hi:g}], width {hi - lo:.2f}; "
+              f"ε from its centre, ω_c = {0.5 * (lo + hi):.3f}.")
 
 
 def fits(d):

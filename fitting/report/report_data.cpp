@@ -386,15 +386,23 @@ void gather_ps(const Scene& sc, json& out) {
   out["ps"]["mle"] = json::array();
   out["fit_model"] = sc.str("fit.model");
   const auto models = models_from_option(sc.str("fit.model"));
-  // omega_c of the particles, for each sample file's eps: the report's fit.omega_c, else the
+  // omega_c of the particles, for each sample file's eps: the report's fit.omega_c, else that
+  // of the sweep of the file's own boundary (a sweep's label ends in "[boundary]"), else the
   // first sweep's (its eps = (omega - omega_c)/omega_c)
-  double omega_c = sc.real("fit.omega_c");
-  if (!(omega_c > 0))
-    for (const auto& sw : out["sweeps"])
-      if (sw.contains("omega_c") && sw["omega_c"].is_number()) {
-        omega_c = sw["omega_c"].get<double>();
-        break;
-      }
+  const double omega_c_given = sc.real("fit.omega_c");
+  auto omega_c_for = [&](const std::string& boundary) {
+    if (omega_c_given > 0) return omega_c_given;
+    double first = 0;
+    for (const auto& sw : out["sweeps"]) {
+      if (!sw.contains("omega_c") || !sw["omega_c"].is_number()) continue;
+      const std::string label = sw.value("label", "");
+      if (!boundary.empty() && label.size() >= boundary.size() + 2 &&
+          label.compare(label.size() - boundary.size() - 2, std::string::npos, "[" + boundary + "]") == 0)
+        return sw["omega_c"].get<double>();
+      if (!(first > 0)) first = sw["omega_c"].get<double>();
+    }
+    return first;
+  };
   for (const auto& spec : sc.string_list("inputs.particle_samples")) {
     try {
       const auto parsed = parse_sample_spec(spec);
@@ -416,11 +424,14 @@ void gather_ps(const Scene& sc, json& out) {
       // The P_s families are closed under r = lambda a (quintic: eps' = eps lambda^4, cubic:
       // eps' = eps lambda^2): the MLE's eps' against the point's own eps gives lambda.
       std::optional<double> omega;
+      std::string boundary;
       try {
         H5Reader f(parsed.file);
         omega = try_attr(f, {"omega"});
+        boundary = try_attr_string(f, "boundary").value_or("");
       } catch (const InputError&) {
       }
+      const double omega_c = omega_c_for(boundary);
       if (omega && omega_c > 0) {
         const double e = (*omega - omega_c) / omega_c;
         mle["eps_point"] = e;

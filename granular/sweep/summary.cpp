@@ -123,7 +123,8 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
                               num(t, "delta_omega"), num(t, "omega_cross"), A);
       tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g}\n", b, reading, A,
                           num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"), num(t, "delta_omega"),
-                          num(t, "omega_cross"), from.rfind(reading, 0) == 0 ? from : "", num(tb, "band_lo"),
+                          num(t, "omega_cross"),
+                          from.rfind(reading, 0) == 0 || band.bistable() ? from : "", num(tb, "band_lo"),
                           num(tb, "band_hi"));
     }
     if (band.bistable())

@@ -20,10 +20,10 @@ def qmode(eps, D):                       # root form of paper eq. a_max5: u^3 - 
     u = max(x.real for x in np.roots([1, 0, -eps, -D / 2]) if abs(x.imag) < 1e-12 and x.real > 0)
     return np.sqrt(u)
 rows = []
-for b, shift in (("ebc", 0.0), ("pbc", 0.05)):
+for b, shift, wcb in (("ebc", 0.0, wc), ("pbc", 0.05, wc + 0.5)):
     for w in np.linspace(30, 38, 17):
-        e = (w - wc) / wc
-        C = A * w * (0.5 + 1.5 / (1 + np.exp(-(w - wc) / 0.15)))        # pitchfork-like step through A w
+        e = (w - wcb) / wcb
+        C = A * w * (0.5 + 1.5 / (1 + np.exp(-(w - wcb) / 0.15)))        # pitchfork-like step through A w
         tau = 0.8 * abs(e) ** -0.6 / w if e < 0 else float("nan")
         a = qmode(e, sigma)
         rows.append((w, e, b, 1, C * (1 + 0.01 * rng.standard_normal()), 0.01 * C,
@@ -58,6 +58,11 @@ with h5py.File(f"{T}/run_analysis.h5", "w") as h:
     k = np.linspace(0.005, 0.2, 60)
     h["k"] = k; h["S_k"] = 1 + 4 * np.exp(-((k - 0.02) / 0.005) ** 2); h.attrs["eps"] = -0.02
 np.savetxt(f"{T}/samples.csv", np.interp(rng.random(3000), c, r), header="A_c", comments="")
+# point files of one omega from each boundary: each eps must refer to its own sweep's omega_c
+for b in ("ebc", "pbc"):
+    with h5py.File(f"{T}/point_{b}.h5", "w") as h:
+        h["A_c"] = np.interp(rng.random(3000), c, r)
+        h.attrs["omega"] = 35.0; h.attrs["boundary"] = b
 PYEOF
 
 cat > "$T/report.toml" <<EOF2
@@ -66,7 +71,7 @@ title = "test report"
 [inputs]
 sweeps = ["$T/summary.csv"]
 structure = ["$T/run_analysis.h5"]
-particle_samples = ["$T/samples.csv"]
+particle_samples = ["$T/samples.csv", "$T/point_ebc.h5:A_c", "$T/point_pbc.h5:A_c"]
 amplitude = ["$T/amplitude.h5"]
 sh = ["$T/sh.h5", "$T/absent_sh.h5"]
 [fit]
@@ -98,8 +103,12 @@ for lab, f in fits.items():
         assert abs(q["scale"] - 1) < max(3 * q["scale_err"], 0.02), (lab, q)
 for t in d["tau_fits"]:
     assert abs(t["xi"] - 0.6) < max(3 * t["xi_err"], 0.03), t
-for s in d["sweeps"]:
-    assert abs(s["omega_c"] - 33.4) < 1e-9, s["omega_c"]
+wcs = {s["label"][-4:-1]: s["omega_c"] for s in d["sweeps"]}
+assert abs(wcs["ebc"] - 33.4) < 1e-9 and abs(wcs["pbc"] - 33.9) < 1e-9, wcs
+pts = {m["input"]: m for m in d["ps"]["mle"] if "point_" in m["input"]}
+for b, w in (("ebc", 33.4), ("pbc", 33.9)):
+    m = [v for k, v in pts.items() if f"point_{b}" in k][0]
+    assert abs(m["eps_point"] - (35.0 - w) / w) < 1e-9, (b, m.get("eps_point"))
 sh = [m for m in d["ps"]["mle"] if "a_re,a_im" in m["input"]][0]["result"]
 assert sh["preferred"] == "cubic", sh
 c = sh["cubic"]
@@ -107,7 +116,7 @@ assert abs(c["eps"] - 0.02) < 3 * c["eps_err"] and abs(c["eta"] - 1e-3) < 3 * c[
 mle = d["ps"]["mle"][0]["result"]["quintic"]
 assert abs(mle["eps"] - 0.02) < 3 * mle["eps_err"] and abs(mle["sigma"] - 1e-3) < 3 * mle["sigma_err"], mle
 srcs = sorted(h["source"] for h in d["ps"]["histograms"])
-assert srcs == ["langevin", "particles", "sh"], srcs
+assert srcs == ["langevin", "particles", "particles", "particles", "sh"], srcs
 kinds = [c["kind"] for c in d["costs"]]
 assert len(kinds) == 3, kinds                                    # the absent SH file has no cost row
 assert d["costs"][0]["wall_seconds"] == 12.5 * 34 and d["costs"][0]["work"] == 34e6, d["costs"][0]
