@@ -670,6 +670,38 @@ std::size_t H5Reader::count(const std::string& name, std::size_t element) const 
   return n;
 }
 
+bool H5Reader::rows_readable(const std::string& name, std::size_t rows) const {
+  if (rows == 0) return true;
+  (void)count(name, sizeof(double));  // a damaged shape is refused before any buffer
+  hid_t d = open_dataset(file_, *this, name);
+  hid_t sp = H5Dget_space(d);
+  const int nd = H5Sget_simple_extent_ndims(sp);
+  bool ok = true;  // a scalar is no series: nothing to check
+  std::vector<hsize_t> dims(std::max(nd, 1), 0), chunk(std::max(nd, 1), 0);
+  if (nd >= 1) H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
+  rows = std::min<std::size_t>(rows, dims[0]);  // a shorter series is refused by its reader, not here
+  if (nd >= 1 && rows > 0) {
+    const hid_t dcpl = H5Dget_create_plist(d);
+    hsize_t first = 0;
+    if (H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_chunk(dcpl, nd, chunk.data()) == nd && chunk[0] > 0)
+      first = (rows - 1) / chunk[0] * chunk[0];
+    H5Pclose(dcpl);
+    std::vector<hsize_t> start(nd, 0), span(dims);
+    start[0] = first;
+    span[0] = rows - first;
+    std::size_t n = 1;
+    for (auto c : span) n *= c;
+    std::vector<double> buf(n);
+    hid_t ms = H5Screate_simple(nd, span.data(), nullptr);
+    H5Sselect_hyperslab(sp, H5S_SELECT_SET, start.data(), nullptr, span.data(), nullptr);
+    ok = H5Dread(d, H5T_NATIVE_DOUBLE, ms, sp, H5P_DEFAULT, buf.data()) >= 0;
+    H5Sclose(ms);
+  }
+  H5Sclose(sp);
+  H5Dclose(d);
+  return ok;
+}
+
 std::vector<double> H5Reader::real(const std::string& name) const {
   const std::size_t n = count(name, sizeof(double));
   hid_t d = open_dataset(file_, *this, name);

@@ -137,6 +137,11 @@ class H5Reader {
   // The number of values of a dataset, after checking that reading it whole (element bytes
   // each) fits the limit for one read; throws InputError naming the shape's bytes otherwise.
   std::size_t count(const std::string& dataset, std::size_t element) const;
+  // Whether the first `rows` rows of a series read back, checked in the one chunk that can
+  // have been rewritten since they were: the chunk holding row rows - 1 (its Fletcher32
+  // checksum and its decoding). A chunked series is only ever appended to, so the chunks
+  // before it were last written before those rows were complete.
+  bool rows_readable(const std::string& dataset, std::size_t rows) const;
 
  private:
   std::filesystem::path path_;

@@ -258,6 +258,16 @@ Restored restore_slot(const Scene& scene, const H5Reader& in, const std::string&
       throw InputError(fmt::format("{}: {}/series_rows of {} is {}", in.path().string(), g, names[k], rows[k]));
     r.rows.emplace_back(names[k], static_cast<std::size_t>(rows[k]));
   }
+  // The series' rows up to this checkpoint must read back. A write killed after the
+  // checkpoint can tear the chunk that holds its last rows (HDF5 rewrites a partly filled
+  // chunk in place): found on a narrow sweep point, /energy/t and /energy/kinetic failing
+  // Fletcher32 in rows 32768-40959 under a checkpoint at row 40001. Resuming would lose
+  // those rows and fail at the first append; the slot is refused instead.
+  for (const auto& [name, n] : r.rows)
+    if (in.exists(name) && !in.rows_readable(name, n))
+      throw InputError(fmt::format("{}: the series {} is damaged: its rows up to {} (which {} counts) fail the "
+                                   "checksum or cannot be decoded",
+                                   in.path().string(), name, n, g));
   return r;
 }
 

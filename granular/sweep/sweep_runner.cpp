@@ -90,7 +90,20 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
     if (fs::exists(run)) {
       spdlog::info("sweep: {} resumes from its checkpoint", pt.name);
       ro.duration = t_end;
-      res = resume_run(run, ro);
+      try {
+        res = resume_run(run, ro);
+      } catch (const InputError& latest) {
+        // An unattended sweep does not stop on a damaged newest checkpoint (a write killed
+        // part-way can tear it, granular/runner.cpp): it goes back one interval when the
+        // file's earlier checkpoint is whole, and stops with the first error when not.
+        ro.checkpoint = "previous";
+        try {
+          res = resume_run(run, ro);
+        } catch (const InputError&) {
+          throw latest;
+        }
+        spdlog::warn("sweep: {}: {}; resumed from the previous checkpoint instead", pt.name, latest.what());
+      }
       if (resumed) *resumed = true;
     } else {
       spdlog::info("sweep: {} starts (omega = {}, {}, seed {})", pt.name, pt.omega, pt.boundary, pt.seed);

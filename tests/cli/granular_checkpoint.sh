@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checkpoints that survive long runs (issue 17): a byte flipped on disk inside
 # /checkpoint/x fails its Fletcher32 checksum and the resume is refused (exit 2, file and
-# dataset named, the earlier checkpoint offered); resuming from that earlier one gives the
+# dataset named, the earlier checkpoint offered), and so is a series chunk torn after the
+# checkpoint was written; resuming from that earlier one gives the
 # uninterrupted run bit for bit; a state that breaks an invariant is refused; a giant
 # scene is refused before any work; a full disk (file-size limit) fails with exit 1 and
 # the last checkpoint intact.
@@ -88,6 +89,28 @@ PYEOF
 expect_exit 2 "both checkpoints damaged" -- "$LF" granular run --resume "$W/both.h5" --duration 4 --quiet
 grep -q "/checkpoint/vz.*damaged" "$W/err" && grep -q "earlier checkpoint /checkpoint_previous is damaged too" "$W/err" \
   || fail "both damaged: $(cat "$W/err")"
+
+# 3b. a series' chunk torn after the checkpoint was written: a write killed between
+# checkpoints can damage the chunk that holds the checkpoint's last rows. Here /energy/t is
+# sampled every 1e-4, so the checkpoints at t = 1.5 and 2 (rows 15001 and 20001) end in
+# different chunks (8192 rows). A byte flipped in the chunk of row 20000: the latest
+# checkpoint is refused naming the series; the previous one still resumes.
+"$LF" granular run "$SCENE" "${SMALL[@]}" --set run.energy_dt=1e-4 --duration 2 --out "$W/etail"
+$PY - "$W/etail/RUN.h5" <<'PYEOF'
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    d = f["energy/t"]
+    assert f["checkpoint"].attrs["t"] == 2.0 and d.shape[0] == 20001 and d.chunks[0] == 8192, (d.shape, d.chunks)
+    info = d.id.get_chunk_info_by_coord((16384,))
+    at = info.byte_offset + info.size // 2
+with open(sys.argv[1], "r+b") as g:
+    g.seek(at); b = g.read(1); g.seek(at); g.write(bytes([b[0] ^ 0x04]))
+PYEOF
+expect_exit 2 "a torn series chunk" -- "$LF" granular run --resume "$W/etail/RUN.h5" --duration 2.5 --quiet
+grep -q "the series /energy/t is damaged: its rows up to 20001" "$W/err" || fail "torn chunk: $(cat "$W/err")"
+grep -q -- "--checkpoint previous" "$W/err" || fail "torn chunk: the previous checkpoint is not offered: $(cat "$W/err")"
+"$LF" granular run --resume "$W/etail/RUN.h5" --checkpoint previous --duration 2.5 --quiet \
+  || fail "resuming from the checkpoint before the torn chunk"
 
 # 4. a state that reads well but breaks an invariant (h5py rewrites the checksum)
 invariant() {  # invariant "PYTHON EDIT (f: the file)" "EXPECTED MESSAGE (regex)" "WHAT"

@@ -11,6 +11,27 @@ d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/full" --json --workers 2 >"$d/full.json" 2>/dev/null
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/full" --json >"$d/again.json" 2>/dev/null
+# a point whose newest checkpoint was torn (a byte flipped in the chunk of /energy/t that
+# holds its last rows; sampled every 1e-4, so the checkpoints at 1.5 and 2 end in different
+# chunks): the extended sweep resumes it from the previous checkpoint instead of failing
+torn_set='sweep.set=["box.lx=20.0", "particles.layers=4.0", "observe.transient=0.5", "observe.block_dt=0.5",
+  "observe.column_dt=0.05", "run.checkpoint_every=0.5", "run.energy_dt=1e-4"]'
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/torn" --set sweep.duration=2.0 --set "$torn_set" \
+  --json >/dev/null 2>&1
+/usr/bin/python3 - "$d/torn/ebc_w30.0000_s0/RUN.h5" <<'PY'
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    d = f["energy/t"]
+    assert f["checkpoint"].attrs["t"] == 2.0 and d.shape[0] == 20001, (f["checkpoint"].attrs["t"], d.shape)
+    info = d.id.get_chunk_info_by_coord((16384,))
+    at = info.byte_offset + info.size // 2
+with open(sys.argv[1], "r+b") as g:
+    g.seek(at); b = g.read(1); g.seek(at); g.write(bytes([b[0] ^ 0x04]))
+PY
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/torn" --set sweep.duration=2.5 --set "$torn_set" \
+  --json >"$d/torn.json" 2>"$d/torn.err"
+grep -q "ebc_w30.0000_s0: .*/energy/t is damaged.*resumed from the previous checkpoint instead" "$d/torn.err" \
+  || { echo "torn checkpoint: $(cat "$d/torn.err")" >&2; exit 1; }
 # --summary-only: a plan with a third point, never run, is summarised from the two finished
 cp -r "$d/full" "$d/more"
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/more" --set 'sweep.omega=[30.0, 40.0, 50.0]' \
@@ -34,6 +55,8 @@ for r in rows:
     assert abs(float(r["C_star"]) - float(r["C_mean"]) / (0.1 * float(r["omega"]))) < 1e-8 * float(r["C_star"])
 a = json.load(open(f"{d}/again.json"))
 assert a["run_here"] == 0 and a["skipped_here"] == 2, a
+t = json.load(open(f"{d}/torn.json"))
+assert t["finished"] == 2 and t["resumed_here"] == 2, t
 m = json.load(open(f"{d}/more.json"))
 assert (m["points"], m["finished"], m["missing"], m["run_here"]) == (3, 2, 1, 0), m
 import os
