@@ -57,6 +57,11 @@ echo "== fits of <A_c>(eps): the paper's convention and a free amplitude scale"
   --out "$doc/fit_paper.json" --quiet || echo "fit (paper's convention): no fit, see above"
 "$bin" fit --model both --data "$doc/summary.csv" --boundary "$b" --free-scale --bootstrap 200 --seed 1 \
   --out "$doc/fit_free_scale.json" --quiet || echo "fit (free scale): no fit, see above"
+# and with omega_c fitted too: does the preferred model depend on where omega_c is put?
+"$bin" fit --model both --data "$doc/summary.csv" --boundary "$b" --free-omega-c --bootstrap 200 --seed 1 \
+  --out "$doc/fit_free_omega_c.json" --quiet || echo "fit (free omega_c): no fit, see above"
+"$bin" fit --model both --data "$doc/summary.csv" --boundary "$b" --free-scale --free-omega-c --bootstrap 200 \
+  --seed 1 --out "$doc/fit_free_omega_c_free-scale.json" --quiet || echo "fit (free omega_c and scale): no fit"
 for f in "$doc"/points/*.h5; do
   "$bin" fit --samples "$f:A_c" --model both --out "${f%.h5}.mle.json" --quiet || true
 done

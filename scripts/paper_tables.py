@@ -72,12 +72,14 @@ def transition(d):
 
 
 def fits(d):
-    print("| convention | model | η or σ | bootstrap error | scale s | χ²/dof | AIC | |")
-    print("|---|---|---|---|---|---|---|---|")
-    for name, label in (("fit_paper.json", "paper (a = A_c)"), ("fit_free_scale.json", "free scale (a = s A_c)")):
+    print("| convention | model | η or σ | bootstrap error | scale s | ω_c | χ²/dof | AIC | |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, label in (("fit_paper.json", "paper (a = A_c)"), ("fit_free_scale.json", "free scale (a = s A_c)"),
+                        ("fit_free_omega_c.json", "paper, ω_c fitted"),
+                        ("fit_free_omega_c_free-scale.json", "free scale, ω_c fitted")):
         p = os.path.join(d, name)
         if not os.path.exists(p):
-            print(f"| {label} | no fit | | | | | | |")
+            print(f"| {label} | no fit | | | | | | | |")
             continue
         j = json.load(open(p))
         for m, k in (("cubic", "eta"), ("quintic", "sigma")):
@@ -86,7 +88,9 @@ def fits(d):
             f = j[m]
             s = f"{num(f.get('scale'))} ± {num(f.get('scale_err'), '{:.2g}')}" if "scale" in f else "1"
             print(f"| {label} | {m} | {num(f.get(k))} ± {num(f.get(k + '_err'), '{:.2g}')} "
-                  f"| {num(f.get(k + '_err_bootstrap'), '{:.2g}')} | {s} | {num(f.get('chi2_dof'), '{:.3g}')} "
+                  f"| {num(f.get(k + '_err_bootstrap'), '{:.2g}')} | {s} "
+                  f"| {num(f.get('omega_c'), '{:.2f}') if 'omega_c' in f else 'band centre'} "
+                  f"| {num(f.get('chi2_dof'), '{:.3g}')} "
                   f"| {num(f.get('aic'), '{:.4g}')} | {'preferred' if j.get('preferred') == m else ''} |")
 
 
