@@ -12,6 +12,7 @@
 #include "common/provenance.hpp"
 #include "common/summary_columns.hpp"
 #include "common/text_file.hpp"
+#include "granular/sweep/roll_odds.hpp"
 
 namespace lf::granular::sweep {
 
@@ -78,7 +79,8 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     }
   nlohmann::json tr = nlohmann::json::object();
   std::string comments,
-      tcsv = "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi\n";
+      tcsv = "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi,"
+             "omega_half,omega_half_err,width,width_err\n";
   for (const auto& [b, readings] : curve) {
     nlohmann::json tb = {{"A", A}};
     for (const auto& [reading, col] : kReadings) {
@@ -96,9 +98,23 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     const StateBand band = state_band(runs[b].first, runs[b].second);
     tb["band_lo"] = band.bistable() ? band.lo : kNaN;
     tb["band_hi"] = band.bistable() ? band.hi : kNaN;
+    // and the odds of rolls against omega over every run (roll_odds.hpp)
+    RollOdds odds;
+    if (band.bistable()) {
+      std::vector<int> rolls;
+      for (double v : runs[b].second) rolls.push_back(std::isfinite(v) && v >= band.split ? 1 : 0);
+      odds = roll_odds(runs[b].first, rolls);
+    }
+    tb["omega_half"] = odds.ok ? odds.omega_half : kNaN;
+    tb["omega_half_err"] = odds.ok ? odds.omega_half_err : kNaN;
+    tb["width"] = odds.ok ? odds.width : kNaN;
+    tb["width_err"] = odds.ok ? odds.width_err : kNaN;
     double wc = kNaN;
     std::string from = "none";
-    if (band.bistable()) {
+    if (odds.ok) {
+      wc = odds.omega_half;
+      from = "roll odds (S_m)";
+    } else if (band.bistable()) {
       wc = 0.5 * (band.lo + band.hi);
       from = "bistable band (S_m)";
     } else {
@@ -121,15 +137,22 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
                               "delta_omega = {:.6g}); <C>_t = A omega at {:.6g}; A = {}\n",
                               b, reading, col, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
                               num(t, "delta_omega"), num(t, "omega_cross"), A);
-      tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g}\n", b, reading, A,
-                          num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"), num(t, "delta_omega"),
-                          num(t, "omega_cross"),
+      tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
+                          "{:.10g}\n",
+                          b, reading, A, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
+                          num(t, "delta_omega"), num(t, "omega_cross"),
                           from.rfind(reading, 0) == 0 || band.bistable() ? from : "", num(tb, "band_lo"),
-                          num(tb, "band_hi"));
+                          num(tb, "band_hi"), num(tb, "omega_half"), num(tb, "omega_half_err"), num(tb, "width"),
+                          num(tb, "width_err"));
     }
     if (band.bistable())
       comments += fmt::format("# {}: runs in either state (rolls or none) from omega = {:.6g} to {:.6g}\n", b,
                               band.lo, band.hi);
+    if (odds.ok)
+      comments += fmt::format("# {}: P(rolls) = 1/2 at omega = {:.6g} +- {:.2g}, width {:.3g} +- {:.2g} ({} of {} runs "
+                              "with rolls)\n",
+                              b, odds.omega_half, odds.omega_half_err, odds.width, odds.width_err, odds.with_rolls,
+                              odds.runs);
     comments += fmt::format("# {}: eps from the {} omega_c = {:.6g}\n", b, from, wc);
   }
   for (auto& r : rows) {

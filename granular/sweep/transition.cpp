@@ -65,20 +65,29 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
 
 StateBand state_band(std::span<const double> omega, std::span<const double> C) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  StateBand b{false, kNaN, kNaN};
+  StateBand b{false, kNaN, kNaN, kNaN};
   std::vector<std::pair<double, double>> runs;  // (C, omega) of the runs with C > 0
   for (std::size_t i = 0; i < omega.size() && i < C.size(); ++i)
     if (std::isfinite(C[i]) && C[i] > 0 && std::isfinite(omega[i])) runs.emplace_back(C[i], omega[i]);
   if (runs.size() < 2) return b;
   std::sort(runs.begin(), runs.end());
+  // Otsu's split of ln(value): the cut that maximises the between-cluster variance
+  // n1 n2 (m2 - m1)^2, so that a run caught part-way (it switched during the run) goes to
+  // the nearer cluster instead of hiding the gap between them
+  const std::size_t n = runs.size();
+  std::vector<double> cum(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + std::log(runs[i].first);
   std::size_t cut = 0;  // the upper state starts at runs[cut]
-  double gap = 0;
-  for (std::size_t i = 1; i < runs.size(); ++i) {
-    const double g = std::log(runs[i].first / runs[i - 1].first);
-    if (g > gap) gap = g, cut = i;
+  double best = -1, sep = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double n1 = static_cast<double>(i), n2 = static_cast<double>(n - i);
+    const double m1 = cum[i] / n1, m2 = (cum[n] - cum[i]) / n2;
+    const double v = n1 * n2 * (m2 - m1) * (m2 - m1);
+    if (v > best) best = v, cut = i, sep = m2 - m1;
   }
-  if (!(gap >= std::log(2.0))) return b;
+  if (!(sep >= std::log(2.0))) return b;
   b.two_states = true;
+  b.split = std::sqrt(runs[cut - 1].first * runs[cut].first);
   b.lo = runs[cut].second;
   b.hi = runs[0].second;
   for (std::size_t i = cut; i < runs.size(); ++i) b.lo = std::min(b.lo, runs[i].second);

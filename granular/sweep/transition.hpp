@@ -25,11 +25,13 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
 // ("the intersection of the initial and final linear behaviors with the increasing transient
 // behaviour", Sec. sec:ConvectionIntensity). Near threshold a run can instead stay in either
 // state for its whole length (the Leidenfrost state, or rolls): then the runs' order
-// parameter falls in two clusters with nothing between them, and a least-squares middle line
-// through them means nothing. The clusters: the runs sorted by the order parameter split at
-// the largest gap of its logarithm, taken as two states when that gap is at least a factor 2
-// (between the states the narrow sweeps show a factor 3-4; within either, neighbours differ
-// by less than 1.3). The band where both states occur is [lo, hi] = [the lowest omega of a
+// parameter falls in two clusters, and a least-squares middle line through them means
+// nothing. The clusters: Otsu's split of the logarithm of the order parameter (the cut of the
+// sorted runs that maximises the between-cluster variance), taken as two states when the
+// clusters' geometric means differ by at least a factor 2 (the narrow sweeps show 4-6). A run
+// that switched state part-way lies between the clusters and goes to the nearer one (narrow
+// EBC, second seeds: S_m 0.57 and 0.75, between 0.45 and 1.2; a largest-gap rule found no
+// gap of a factor 2 once they were in). The band where both states occur is [lo, hi] = [the lowest omega of a
 // run in the upper state, the highest omega of a run in the lower]; it is bistable when
 // lo < hi. One value per run (seeds apart), any order.
 // The sweep summary classifies runs by S_m, not by C of the time-averaged field: with
@@ -42,6 +44,7 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
 struct StateBand {
   bool two_states = false;
   double lo = 0, hi = 0;   // NaN without two states
+  double split = 0;        // a run is in the upper state when its value >= split (NaN without two states)
   bool bistable() const { return two_states && lo < hi; }
 };
 StateBand state_band(std::span<const double> omega, std::span<const double> C);

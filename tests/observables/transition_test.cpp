@@ -120,7 +120,8 @@ TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
   std::ifstream f(dir / "transition.csv");
   std::string header;
   std::getline(f, header);
-  EXPECT_EQ(header, "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi");
+  EXPECT_EQ(header, "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi,"
+                    "omega_half,omega_half_err,width,width_err");
   std::filesystem::remove_all(dir);
 }
 
@@ -146,16 +147,28 @@ TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
   add(33.2, 0, true);
   add(33.55, 0, false);  // the last run without
   for (double w : {33.6, 34.0, 35.0, 36.0, 38.0}) add(w, 0, true);
+  // two runs caught part-way (they switched during the run): S_m between the states, no gap
+  // of a factor 2 left in the sorted values; each goes to the nearer state (ln S_m)
+  rows.push_back({{"omega", 32.6}, {"boundary", "ebc"}, {"seed_index", 1}, {"C_mean", 0.06 * A * 32.6},
+                  {"C_t_mean", 0.24 * A * 32.6}, {"S_m", 0.57}});
+  rows.push_back({{"omega", 33.3}, {"boundary", "ebc"}, {"seed_index", 1}, {"C_mean", 0.07 * A * 33.3},
+                  {"C_t_mean", 0.28 * A * 33.3}, {"S_m", 1.0}});
   const auto dir = std::filesystem::temp_directory_path() / "lf_summary_band_test";
   std::filesystem::remove_all(dir);
   const auto s = lf::granular::sweep::write_summary(rows, A, dir);
   const auto& t = s["transitions"]["ebc"];
-  EXPECT_EQ(t["eps_from"], "bistable band (S_m)");
   EXPECT_DOUBLE_EQ(t["band_lo"].get<double>(), 32.8);
   EXPECT_DOUBLE_EQ(t["band_hi"].get<double>(), 33.55);
-  EXPECT_NEAR(t["omega_c_eps"].get<double>(), 0.5 * (32.8 + 33.55), 1e-12);
+  // eps refers to where P(rolls) = 1/2 (roll_odds_test.cpp checks the estimator itself),
+  // which lies inside the band
+  EXPECT_EQ(t["eps_from"], "roll odds (S_m)");
+  const double wc = t["omega_half"].get<double>();
+  EXPECT_GT(wc, 32.8);
+  EXPECT_LT(wc, 33.55);
+  EXPECT_GT(t["omega_half_err"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(t["omega_c_eps"].get<double>(), wc);
   for (const auto& r : s["rows"])
-    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - 33.175) / 33.175, 1e-12);
+    EXPECT_NEAR(r["eps"].get<double>(), (r["omega"].get<double>() - wc) / wc, 1e-12);
   std::filesystem::remove_all(dir);
 }
 
