@@ -67,8 +67,12 @@ def transition(d):
               f"| {num(r['omega_cross'], '{:.3f}')} | {r['eps_from'] or ''} |")
     lo, hi = (float(rows[0].get(k, "nan") or "nan") for k in ("band_lo", "band_hi"))
     if rows and math.isfinite(lo) and math.isfinite(hi):
-        print(f"\nBistable band (runs classified by S_m): [{lo:g}, {hi:g}], width {hi - lo:.2f}; "
-              f"ε from its centre, ω_c = {0.5 * (lo + hi):.3f}.")
+        print(f"\nBistable band (runs classified by S_m): [{lo:g}, {hi:g}], width {hi - lo:.2f}, "
+              f"centre {0.5 * (lo + hi):.3f}.")
+    h = {k: float(rows[0].get(k, "nan") or "nan") for k in ("omega_half", "omega_half_err", "width", "width_err")}
+    if rows and math.isfinite(h["omega_half"]):
+        print(f"P(rolls) = 1/2 at ω_half = {h['omega_half']:.3f} ± {h['omega_half_err']:.3f}, logistic width "
+              f"{h['width']:.3f} ± {h['width_err']:.3f}; ε from {rows[0]['eps_from']}.")
 
 
 def fits(d):
