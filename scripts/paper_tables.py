@@ -93,7 +93,7 @@ def fits(d):
             s = f"{num(f.get('scale'))} ± {num(f.get('scale_err'), '{:.2g}')}" if "scale" in f else "1"
             print(f"| {label} | {m} | {num(f.get(k))} ± {num(f.get(k + '_err'), '{:.2g}')} "
                   f"| {num(f.get(k + '_err_bootstrap'), '{:.2g}')} | {s} "
-                  f"| {num(f.get('omega_c'), '{:.2f}') if 'omega_c' in f else 'band centre'} "
+                  f"| {num(f.get('omega_c'), '{:.2f}') if 'omega_c' in f else 'from ε'} "
                   f"| {num(f.get('chi2_dof'), '{:.3g}')} "
                   f"| {num(f.get('aic'), '{:.4g}')} | {'preferred' if j.get('preferred') == m else ''} |")
 
