@@ -53,6 +53,17 @@ void sweep(const SweepCliOptions& o) {
         fmt::print("{} omega={} boundary={} seed={} duration={}\n", p.name, p.omega, p.boundary, p.seed, duration(p));
     return;
   }
+  if (o.summary_only) {  // nothing to summarise is an input error, and leaves no file behind
+    std::size_t done = 0;
+    for (const auto& p : plan.points) {
+      std::error_code ec;
+      if (std::filesystem::exists(plan.out_dir / p.name / "result.json", ec)) ++done;
+    }
+    if (done == 0)
+      throw InputError(fmt::format("--summary-only: none of the {} points of {} has finished in {} (no "
+                                   "<point>/result.json there)",
+                                   plan.points.size(), o.file, plan.out_dir.string()));
+  }
   granular::sweep::SweepOptions so;
   so.tuning = engine_tuning_from_environment();
   so.workers = o.workers;

@@ -32,6 +32,14 @@ PY
   --json >"$d/torn.json" 2>"$d/torn.err"
 grep -q "ebc_w30.0000_s0: .*/energy/t is damaged.*resumed from the previous checkpoint instead" "$d/torn.err" \
   || { echo "torn checkpoint: $(cat "$d/torn.err")" >&2; exit 1; }
+# --summary-only where nothing has finished: exit 2, nothing written
+set +e
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/none" --summary-only 2>"$d/none.err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "--summary-only with nothing finished: exit $rc" >&2; exit 1; }
+grep -q "none of the 2 points" "$d/none.err" || { echo "message: $(cat "$d/none.err")" >&2; exit 1; }
+[ ! -e "$d/none" ] || { echo "--summary-only with nothing finished left $d/none" >&2; exit 1; }
 # --summary-only: a plan with a third point, never run, is summarised from the two finished
 cp -r "$d/full" "$d/more"
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/more" --set 'sweep.omega=[30.0, 40.0, 50.0]' \
