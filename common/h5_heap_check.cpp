@@ -72,6 +72,10 @@ std::map<std::uint64_t, std::uint64_t> walk_collection(std::ifstream& in, std::u
 void check_vlen_heap(std::int64_t file, std::int64_t dataset, const std::filesystem::path& path,
                      const std::string& name) {
   const hid_t d = static_cast<hid_t>(dataset);
+  const hid_t type = H5Dget_type(d);
+  const bool vlen_string = type >= 0 && H5Tis_variable_str(type) > 0;
+  if (type >= 0) H5Tclose(type);
+  if (!vlen_string) return;  // fixed-length strings hold their bytes in place
   const haddr_t offset = H5Dget_offset(d);
   if (offset == HADDR_UNDEF) return;  // chunked, compact or not yet written
   const hid_t fcpl = H5Fget_create_plist(static_cast<hid_t>(file));

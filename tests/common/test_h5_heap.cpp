@@ -18,6 +18,8 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 
+#include <hdf5.h>
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -163,4 +165,30 @@ TEST(H5Heap, FuzzerTimeoutInputIsRefused) {
   ASSERT_TRUE(fs::exists(f)) << f;
   lf::H5Reader r(f);
   expect_refused_in_time([&] { (void)r.string("/scene"); }, "/scene");
+}
+
+// A fixed-length string holds its bytes in place: the check leaves it to libhdf5.
+TEST(H5Heap, FixedLengthStringIsNotTakenForHeapReferences) {
+  const fs::path f = fs::temp_directory_path() / "lf_heap_fixed.h5";
+  fs::remove(f);
+  {
+    const hid_t file = H5Fcreate(f.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t t = H5Tcopy(H5T_C_S1);
+    // 32 bytes that, read as a reference, would name a missing collection far past the file
+    const std::string text("xxxx\xff\xff\xff\xff\xff\xff\x00\x00zzzzzzzzzzzzzzzzzzzz", 32);
+    H5Tset_size(t, text.size());
+    const hid_t sp = H5Screate(H5S_SCALAR);
+    const hid_t d = H5Dcreate2(file, "scene", t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Tclose(t);
+    H5Fclose(file);
+  }
+  lf::H5Reader r(f);
+  try {
+    (void)r.string("/scene");  // libhdf5 may refuse the fixed-to-variable conversion: not damage
+  } catch (const lf::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+  }
 }
