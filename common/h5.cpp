@@ -1,5 +1,6 @@
 #include "common/h5.hpp"
 #include "common/h5_heap_check.hpp"
+#include "common/machine.hpp"
 
 #include <hdf5.h>
 #include <hdf5_hl.h>
@@ -638,8 +639,8 @@ std::string damaged(const fs::path& file, const std::string& name) {
 // refused, not met with bad_alloc or the kernel's OOM killer. The limit is half this machine's
 // physical memory.
 void check_read_size(const fs::path& file, const std::string& name, std::size_t n, std::size_t element) {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  const double limit = pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 1e9;
+  const double memory = physical_memory_bytes();
+  const double limit = memory > 0 ? 0.5 * memory : 1e9;
   const double bytes = static_cast<double>(n) * static_cast<double>(element);
   if (bytes > limit)
     throw InputError(fmt::format("'{}': dataset '{}' claims {} values ({:.3g} bytes), more than the limit for one "

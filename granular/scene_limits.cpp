@@ -1,7 +1,5 @@
 #include "granular/scene_limits.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
+#include "common/machine.hpp"
 
 namespace lf::granular {
 
@@ -18,11 +17,6 @@ namespace {
 // synchronised copy (6 doubles); 16 B per cell (head and tail links).
 constexpr double kBytesPerSphere = 300.0;
 constexpr double kBytesPerCell = 16.0;
-
-double physical_memory() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
-}
 }  // namespace
 
 SceneSizes estimate_scene_sizes(const Scene& sc) {
@@ -76,7 +70,7 @@ SceneSizes estimate_scene_sizes(const Scene& sc) {
 
 void check_scene_limits(const Scene& scene, SceneLimits lim) {
   const SceneSizes z = estimate_scene_sizes(scene);
-  if (lim.memory_bytes <= 0) lim.memory_bytes = physical_memory();
+  if (lim.memory_bytes <= 0) lim.memory_bytes = physical_memory_bytes();
   std::vector<std::string> over;
   auto check = [&](const char* what, const char* keys, double est, double limit, const char* unit) {
     if (limit > 0 && est > limit)
