@@ -730,7 +730,8 @@ std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
 std::string H5Reader::string(const std::string& name) const {
   hid_t d = open_dataset(file_, *this, name);
   try {
-    check_vlen_heap(file_, d, path_, name);  // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
+    // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
+    if (!check_vlen_heap(file_, d, path_, name)) check_heaps("dataset '" + name + "'");
   } catch (...) {
     H5Dclose(d);
     throw;
@@ -764,6 +765,18 @@ std::string H5Reader::attr_string(const std::string& object, const std::string& 
     throw InputError(fmt::format("'{}': '{}' has no attribute '{}'", path_.string(), object, name));
   }
   hid_t a = H5Aopen(o, name.c_str(), H5P_DEFAULT);
+  const hid_t stored = H5Aget_type(a);
+  const bool vlen = stored >= 0 && H5Tis_variable_str(stored) > 0;
+  if (stored >= 0) H5Tclose(stored);
+  if (vlen) {
+    try {  // libhdf5 gives no file offset for an attribute's heap references (h5_heap_check.hpp)
+      check_heaps(fmt::format("attribute '{}' of '{}'", name, object));
+    } catch (...) {
+      H5Aclose(a);
+      H5Oclose(o);
+      throw;
+    }
+  }
   hid_t t = utf8_string_type();
   char* p = nullptr;
   const herr_t s = H5Aread(a, t, &p);
@@ -773,6 +786,12 @@ std::string H5Reader::attr_string(const std::string& object, const std::string& 
   H5Aclose(a);
   H5Oclose(o);
   return out;
+}
+
+void H5Reader::check_heaps(const std::string& what) const {
+  if (heaps_checked_) return;
+  check_all_heaps(file_, path_, what);
+  heaps_checked_ = true;
 }
 
 double H5Reader::attr_real(const std::string& object, const std::string& name) const {

@@ -144,8 +144,12 @@ class H5Reader {
   bool rows_readable(const std::string& dataset, std::size_t rows) const;
 
  private:
+  // Walks every global heap collection of the file once (check_all_heaps in
+  // h5_heap_check.hpp) before a variable-length read whose references cannot be located.
+  void check_heaps(const std::string& what) const;
   std::filesystem::path path_;
   std::int64_t file_ = -1;
+  mutable bool heaps_checked_ = false;
 };
 
 }  // namespace lf

@@ -64,7 +64,8 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
     H5Tset_cset(mt, H5Tget_cset(t));  // no ASCII <-> UTF-8 conversion
     if (H5Tis_variable_str(t) > 0) {
       try {
-        check_vlen_heap(file_, d, path_, name);  // a damaged heap can hang libhdf5
+        // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
+        if (!check_vlen_heap(file_, d, path_, name)) check_heaps("dataset '" + name + "'");
       } catch (...) {
         H5Tclose(mt);
         H5Sclose(sp);

@@ -5,6 +5,7 @@
 // data rounded up to 8 bytes; index 0 is the free space, its size counting its header).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -191,4 +192,68 @@ TEST(H5Heap, FixedLengthStringIsNotTakenForHeapReferences) {
   } catch (const lf::InputError& e) {
     EXPECT_EQ(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
   }
+}
+
+// The same hang through an attribute, whose heap references libhdf5 does not locate: every
+// collection of the file is walked before the first variable-length attribute is read.
+TEST(H5Heap, AttributeOnZeroSizedFreeSpaceIsRefused) {
+  const fs::path f = fs::temp_directory_path() / "lf_heap_attr.h5";
+  fs::remove(f);
+  {
+    lf::H5Writer w(f);
+    w.dimension("n", 2);
+    w.dataset("/x", std::vector<double>{1.0, 2.0}, {"n"}, "1", "a number");  // units: a string attribute
+    w.attr("/x", "names", "a b c");
+    w.commit();
+  }
+  {
+    lf::H5Reader r(f);
+    EXPECT_EQ(r.attr_string("/x", "names"), "a b c");
+  }
+  auto b = slurp(f);
+  const Heap h = first_heap(b);
+  ASSERT_GT(h.at, 0u);
+  ASSERT_EQ(h.objects.back().first, 0u);
+  put(b, h.at + h.objects.back().second + 8, 8, 0);
+  spill(f, b);
+  lf::H5Reader r(f);
+  expect_refused_in_time([&] { (void)r.attr_string("/x", "names"); }, "attribute 'names' of '/x'");
+}
+
+// A collection header matched by chance inside numbers (its reserved bytes not zero) must not
+// refuse a good file; its walk overruns, which libhdf5 would never meet.
+TEST(H5Heap, ChanceHeaderInDataDoesNotRefuseAGoodFile) {
+  const fs::path f = fs::temp_directory_path() / "lf_heap_chance.h5";
+  fs::remove(f);
+  const unsigned char fake[16] = {'G', 'C', 'O', 'L', 1, 7, 7, 7, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f};
+  {
+    lf::H5Writer w(f);
+    w.dimension("n", 2);
+    w.dataset("/x", std::vector<double>{1.0, 2.0}, {"n"}, "1", "a number");
+    w.attr("/x", "names", "a b c");
+    w.commit();
+  }
+  {  // the bytes stored as they are: a contiguous, unfiltered dataset
+    const hid_t file = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hsize_t n = sizeof fake;
+    const hid_t sp = H5Screate_simple(1, &n, nullptr);
+    const hid_t d = H5Dcreate2(file, "raw", H5T_NATIVE_UCHAR, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, fake);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Fclose(file);
+  }
+  const auto b = slurp(f);
+  ASSERT_NE(std::search(b.begin(), b.end(), std::begin(fake), std::end(fake)), b.end()) << "stored as written";
+  lf::H5Reader r(f);
+  EXPECT_EQ(r.attr_string("/x", "names"), "a b c");
+}
+
+// The input the replay driver kept (bench/results/fuzz.md): a checkpoint whose heap hangs
+// libhdf5 when the `names` attribute of a checkpoint dataset is read.
+TEST(H5Heap, FuzzerAttributeTimeoutInputIsRefused) {
+  const fs::path f = fs::path(LF_SOURCE_DIR) / "tests/fuzz/regressions/h5/h5-timeout-attribute-names.h5";
+  ASSERT_TRUE(fs::exists(f)) << f;
+  lf::H5Reader r(f);
+  expect_refused_in_time([&] { (void)r.attr_string("/", "program"); }, "attribute 'program' of '/'");
 }
