@@ -647,6 +647,19 @@ void check_read_size(const fs::path& file, const std::string& name, std::size_t 
                                  "read, {:.3g} bytes (half this machine's memory): a damaged file?",
                                  file.string(), name, n, bytes, limit));
 }
+// libhdf5 1.10 converts a number of any stored size, and a damaged size (a float of 51 208
+// bytes, found by the h5 fuzz target: tests/fuzz/regressions/h5/h5-float-size.h5) overruns its
+// chunk buffer in H5Dread. This program stores numbers of 1 to 8 bytes and reads no others.
+void check_number_size(hid_t d, const fs::path& file, const std::string& name) {
+  const hid_t t = H5Dget_type(d);
+  const H5T_class_t c = H5Tget_class(t);
+  const std::size_t size = H5Tget_size(t);
+  H5Tclose(t);
+  if ((c == H5T_INTEGER || c == H5T_FLOAT) && (size == 0 || size > 8))
+    throw InputError(fmt::format("'{}': dataset '{}' stores numbers of {} bytes each; 1 to 8 are read (a damaged "
+                                 "file, or extended precision)",
+                                 file.string(), name, size));
+}
 hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
   if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
   return readable(H5Dopen2(file, name.c_str(), H5P_DEFAULT), r.path(), name);
@@ -675,6 +688,12 @@ bool H5Reader::rows_readable(const std::string& name, std::size_t rows) const {
   if (rows == 0) return true;
   (void)count(name, sizeof(double));  // a damaged shape is refused before any buffer
   hid_t d = open_dataset(file_, *this, name);
+  try {
+    check_number_size(d, path_, name);
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
   hid_t sp = H5Dget_space(d);
   const int nd = H5Sget_simple_extent_ndims(sp);
   bool ok = true;  // a scalar is no series: nothing to check
@@ -706,6 +725,12 @@ bool H5Reader::rows_readable(const std::string& name, std::size_t rows) const {
 std::vector<double> H5Reader::real(const std::string& name) const {
   const std::size_t n = count(name, sizeof(double));
   hid_t d = open_dataset(file_, *this, name);
+  try {
+    check_number_size(d, path_, name);
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
   std::vector<double> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
   const bool numeric = is_numeric(d);
@@ -718,6 +743,12 @@ std::vector<double> H5Reader::real(const std::string& name) const {
 std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
   const std::size_t n = count(name, sizeof(std::int64_t));
   hid_t d = open_dataset(file_, *this, name);
+  try {
+    check_number_size(d, path_, name);
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
   std::vector<std::int64_t> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
   const bool numeric = is_numeric(d);
@@ -801,6 +832,20 @@ double H5Reader::attr_real(const std::string& object, const std::string& name) c
     throw InputError(fmt::format("'{}': '{}' has no attribute '{}'", path_.string(), object, name));
   }
   hid_t a = H5Aopen(o, name.c_str(), H5P_DEFAULT);
+  const hid_t t = H5Aget_type(a), sp = H5Aget_space(a);
+  const H5T_class_t c = H5Tget_class(t);
+  const std::size_t size = H5Tget_size(t);
+  const hssize_t points = H5Sget_simple_extent_npoints(sp);
+  H5Tclose(t);
+  H5Sclose(sp);
+  // one number of 1 to 8 bytes (check_number_size); anything else would overrun v or libhdf5
+  if ((c == H5T_INTEGER || c == H5T_FLOAT) && (size == 0 || size > 8 || points != 1)) {
+    H5Aclose(a);
+    H5Oclose(o);
+    throw InputError(fmt::format("'{}': attribute '{}' of '{}' is damaged: {} numbers of {} bytes, one of 1 to 8 "
+                                 "bytes expected",
+                                 path_.string(), name, object, points, size));
+  }
   double v = 0;
   const herr_t s = H5Aread(a, H5T_NATIVE_DOUBLE, &v);
   H5Aclose(a);

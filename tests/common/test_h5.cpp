@@ -7,6 +7,8 @@
 #include "common/provenance.hpp"
 #include "common/scene.hpp"
 
+#include <hdf5.h>
+
 namespace fs = std::filesystem;
 
 TEST(H5, PartialUntilCommitThenRenamed) {
@@ -67,4 +69,45 @@ TEST(H5, TwoDimensionalAndProvenance) {
 
 TEST(H5, UnreadableInputIsAnInputError) {
   EXPECT_THROW(lf::H5Reader("/nonexistent/x.h5"), lf::InputError);
+}
+
+// libhdf5 converts numbers of any stored size, and a damaged size overran its buffer (the h5
+// fuzz target's input tests/fuzz/regressions/h5/h5-float-size.h5). Numbers wider than 8 bytes
+// (here x86's 16-byte long double) and non-scalar numeric attributes are refused by name.
+TEST(H5, NumbersWiderThanEightBytesAreRefused) {
+  const fs::path f = fs::temp_directory_path() / "lf_test_h5_wide.h5";
+  {
+    const hid_t file = H5Fcreate(f.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t n = 3;
+    const long double x[3] = {1, 2, 3};
+    const double two[2] = {4, 5};
+    const hsize_t m = 2;
+    const hid_t sp = H5Screate_simple(1, &n, nullptr), sp2 = H5Screate_simple(1, &m, nullptr);
+    ASSERT_EQ(H5Tget_size(H5T_NATIVE_LDOUBLE), 16u);
+    const hid_t d = H5Dcreate2(file, "x", H5T_NATIVE_LDOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_LDOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x);
+    const hid_t a = H5Acreate2(d, "pair", H5T_IEEE_F64LE, sp2, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, two);
+    H5Aclose(a);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Sclose(sp2);
+    H5Fclose(file);
+  }
+  lf::H5Reader r(f);
+  try {
+    (void)r.real("/x");
+    ADD_FAILURE() << "a 16-byte float was read";
+  } catch (const lf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("16 bytes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/x"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)r.integer("/x"), lf::InputError);
+  EXPECT_THROW((void)r.rows_readable("/x", 2), lf::InputError);
+  try {
+    (void)r.attr_real("/x", "pair");
+    ADD_FAILURE() << "two numbers were read into one";
+  } catch (const lf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'pair'"), std::string::npos) << e.what();
+  }
 }
