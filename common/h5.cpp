@@ -647,19 +647,6 @@ void check_read_size(const fs::path& file, const std::string& name, std::size_t 
                                  "read, {:.3g} bytes (half this machine's memory): a damaged file?",
                                  file.string(), name, n, bytes, limit));
 }
-// libhdf5 1.10 converts a number of any stored size, and a damaged size (a float of 51 208
-// bytes, found by the h5 fuzz target: tests/fuzz/regressions/h5/h5-float-size.h5) overruns its
-// chunk buffer in H5Dread. This program stores numbers of 1 to 8 bytes and reads no others.
-void check_number_size(hid_t d, const fs::path& file, const std::string& name) {
-  const hid_t t = H5Dget_type(d);
-  const H5T_class_t c = H5Tget_class(t);
-  const std::size_t size = H5Tget_size(t);
-  H5Tclose(t);
-  if ((c == H5T_INTEGER || c == H5T_FLOAT) && (size == 0 || size > 8))
-    throw InputError(fmt::format("'{}': dataset '{}' stores numbers of {} bytes each; 1 to 8 are read (a damaged "
-                                 "file, or extended precision)",
-                                 file.string(), name, size));
-}
 hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
   if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
   return readable(H5Dopen2(file, name.c_str(), H5P_DEFAULT), r.path(), name);
@@ -689,7 +676,7 @@ bool H5Reader::rows_readable(const std::string& name, std::size_t rows) const {
   (void)count(name, sizeof(double));  // a damaged shape is refused before any buffer
   hid_t d = open_dataset(file_, *this, name);
   try {
-    check_number_size(d, path_, name);
+    check_stored_size(d, path_, name);
   } catch (...) {
     H5Dclose(d);
     throw;
@@ -726,7 +713,7 @@ std::vector<double> H5Reader::real(const std::string& name) const {
   const std::size_t n = count(name, sizeof(double));
   hid_t d = open_dataset(file_, *this, name);
   try {
-    check_number_size(d, path_, name);
+    check_stored_size(d, path_, name);
   } catch (...) {
     H5Dclose(d);
     throw;
@@ -744,7 +731,7 @@ std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
   const std::size_t n = count(name, sizeof(std::int64_t));
   hid_t d = open_dataset(file_, *this, name);
   try {
-    check_number_size(d, path_, name);
+    check_stored_size(d, path_, name);
   } catch (...) {
     H5Dclose(d);
     throw;
@@ -838,7 +825,7 @@ double H5Reader::attr_real(const std::string& object, const std::string& name) c
   const hssize_t points = H5Sget_simple_extent_npoints(sp);
   H5Tclose(t);
   H5Sclose(sp);
-  // one number of 1 to 8 bytes (check_number_size); anything else would overrun v or libhdf5
+  // one number of 1 to 8 bytes (check_stored_size); anything else would overrun v or libhdf5
   if ((c == H5T_INTEGER || c == H5T_FLOAT) && (size == 0 || size > 8 || points != 1)) {
     H5Aclose(a);
     H5Oclose(o);

@@ -82,6 +82,16 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
       }
     } else {
       const std::size_t w = H5Tget_size(t);
+      try {  // a damaged width or layout must not reach H5Dread (h5_heap_check.hpp)
+        (void)count(name, w + sizeof(std::string));
+        check_stored_size(d, path_, name);
+      } catch (...) {
+        H5Tclose(mt);
+        H5Sclose(sp);
+        H5Tclose(t);
+        H5Dclose(d);
+        throw;
+      }
       H5Tset_size(mt, w);
       H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop a full-width last character
       std::vector<char> buf(n * w + 1, '\0');

@@ -111,3 +111,34 @@ TEST(H5, NumbersWiderThanEightBytesAreRefused) {
     EXPECT_NE(std::string(e.what()).find("'pair'"), std::string::npos) << e.what();
   }
 }
+
+// A compact dataset whose layout says fewer bytes than its shape needs made libhdf5 copy past
+// its buffer (h5 fuzz target; the input as found). An intact compact dataset still reads.
+TEST(H5, CompactDatasetShorterThanItsShapeIsRefused) {
+  const fs::path bad = fs::path(LF_SOURCE_DIR) / "tests/fuzz/regressions/h5/h5-compact-short.h5";
+  ASSERT_TRUE(fs::exists(bad)) << bad;
+  lf::H5Reader r(bad);
+  try {
+    (void)r.real("/epsilon");
+    ADD_FAILURE() << "read";
+  } catch (const lf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs 24 bytes, it stores 0"), std::string::npos) << e.what();
+  }
+
+  const fs::path good = fs::temp_directory_path() / "lf_test_h5_compact.h5";
+  {
+    const hid_t file = H5Fcreate(good.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t n = 3;
+    const double x[3] = {1.5, 2.5, 3.5};
+    const hid_t sp = H5Screate_simple(1, &n, nullptr), dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_layout(dcpl, H5D_COMPACT);
+    const hid_t d = H5Dcreate2(file, "x", H5T_IEEE_F64LE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x);
+    H5Dclose(d);
+    H5Pclose(dcpl);
+    H5Sclose(sp);
+    H5Fclose(file);
+  }
+  lf::H5Reader g(good);
+  EXPECT_EQ(g.real("/x"), (std::vector<double>{1.5, 2.5, 3.5}));
+}
