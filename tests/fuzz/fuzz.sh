@@ -8,6 +8,8 @@ SRC=$(cd "$(dirname "$0")/../.." && pwd)
 L=$B/fuzz-logs
 mkdir -p "$L"
 [[ -d $B/corpus ]] || bash "$SRC/tests/fuzz/corpus.sh" "$B/corpus" "$SRC" "$LF"
+# scratch files in memory where there is a tmpfs (each input is written, then opened)
+[[ -z ${TMPDIR:-} && -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 status=0
 for t in scene fit_csv plans h5; do
   max_len=4096

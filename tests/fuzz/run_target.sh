@@ -8,5 +8,7 @@ BIN=$1 T=$2 SRC=$3 LF=$4 S=$5
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 bash "$SRC/tests/fuzz/corpus.sh" "$W/corpus" "$SRC" "$LF"
+# scratch files in memory where there is a tmpfs (each input is written, then opened)
+[[ -z ${TMPDIR:-} && -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 cd "$W"  # the targets' scratch files go to TMPDIR; sweep plans may name relative outputs
 "$BIN" --seconds "$S" ${LF_FUZZ_KEEP:+--keep "$LF_FUZZ_KEEP"} "$SRC/tests/fuzz/regressions/$T" "$W/corpus/$T"
