@@ -3,6 +3,8 @@
 #include <chrono>
 #include <csignal>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <memory>
 
 #include <fmt/format.h>
@@ -156,10 +158,18 @@ void write_run_file(H5Writer& out, const Simulation& sim, Sample final_state,
     for (Observer* o : observers) o->flush(out, "/" + o->name());
     write_checkpoint(out, sim, observers, room);
   } catch (const RunError& e) {
-    throw RunError(fmt::format("{}: cannot write the run file ({}); the disk may be full or a file-size "
-                               "limit reached. Its last whole checkpoint is kept: continue with "
-                               "`leidenfrost granular run --resume {}` once there is room",
-                               out.path().string(), e.what(), out.path().string()));
+    // libhdf5 does not pass errno on; the free space tells a full disk from other failures
+    std::error_code ec;
+    const auto space = std::filesystem::space(out.path().parent_path().empty() ? "." : out.path().parent_path(), ec);
+    const std::string cause =
+        ec ? "the disk may be full or a file-size limit reached"
+           : space.available < (std::uintmax_t{64} << 20)
+                 ? fmt::format("the disk is full ({} bytes free)", space.available)
+                 : fmt::format("{:.3g} GB are free, so a file-size limit (ulimit -f), a quota or an I/O error",
+                               static_cast<double>(space.available) / 1e9);
+    throw RunError(fmt::format("{}: cannot write the run file ({}); {}. Its last whole checkpoint is kept: "
+                               "continue with `leidenfrost granular run --resume {}` once the cause is removed",
+                               out.path().string(), e.what(), cause, out.path().string()));
   }
 }
 
