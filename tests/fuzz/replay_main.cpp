@@ -1,10 +1,11 @@
 // A driver for the fuzz targets without libFuzzer (the GCC build): every input file
 // (or every file of an input directory) is run once, so the crash inputs under
-// tests/fuzz/regressions/ are regression tests; with --seconds S it then mutates the
-// inputs (bit flips, byte edits, insertions, deletions, splices; a fixed seed) for S
-// seconds, a smoke run of the target. A crash aborts the process; ctest reports it. With
-// --keep FILE each mutated input is written to FILE before it runs, so a crash leaves it there
-// (the makings of a regression input).
+// tests/fuzz/regressions/ are regression tests. With --seconds S and/or --runs N it then
+// mutates the inputs (bit flips, byte edits, insertions, deletions, splices) until either
+// ends, a smoke run of the target; --seed K (default 1) picks the mutations. A crash aborts
+// the process; ctest reports it. With --keep FILE each mutated input is written to FILE
+// before it runs, so a crash leaves it there (the makings of a regression input).
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -53,6 +54,8 @@ void mutate(std::vector<std::uint8_t>& v, const std::vector<std::vector<std::uin
 
 int main(int argc, char** argv) {
   double seconds = 0;
+  std::size_t max_runs = 0;  // 0: until --seconds ends
+  std::uint64_t seed = 1;
   std::string keep;
   std::vector<std::vector<std::uint8_t>> inputs;
   for (int a = 1; a < argc; ++a) {
@@ -61,25 +64,37 @@ int main(int argc, char** argv) {
       seconds = std::stod(argv[++a]);
       continue;
     }
+    if (arg == "--runs" && a + 1 < argc) {
+      max_runs = std::stoull(argv[++a]);
+      continue;
+    }
+    if (arg == "--seed" && a + 1 < argc) {
+      seed = std::stoull(argv[++a]);
+      continue;
+    }
     if (arg == "--keep" && a + 1 < argc) {
       keep = argv[++a];
       continue;
     }
     const std::filesystem::path p(arg);
     if (std::filesystem::is_directory(p)) {
+      std::vector<std::filesystem::path> files;  // sorted: the same mutations on every machine
       for (const auto& e : std::filesystem::recursive_directory_iterator(p))
-        if (e.is_regular_file()) inputs.push_back(slurp(e.path()));
+        if (e.is_regular_file()) files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files) inputs.push_back(slurp(f));
     } else if (std::filesystem::is_regular_file(p)) {
       inputs.push_back(slurp(p));
     }
   }
   for (const auto& v : inputs) LLVMFuzzerTestOneInput(v.data(), v.size());
   std::printf("replayed %zu inputs\n", inputs.size());
-  if (seconds <= 0 || inputs.empty()) return 0;
-  std::mt19937_64 g(1);
+  if ((seconds <= 0 && max_runs == 0) || inputs.empty()) return 0;
+  std::mt19937_64 g(seed);
   std::size_t runs = 0;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto end = start + std::chrono::duration<double>(seconds > 0 ? seconds : 1e12);
+  while (std::chrono::steady_clock::now() < end && (max_runs == 0 || runs < max_runs)) {
     auto v = inputs[g() % inputs.size()];
     mutate(v, inputs, g);
     if (!keep.empty()) {
@@ -89,6 +104,7 @@ int main(int argc, char** argv) {
     LLVMFuzzerTestOneInput(v.data(), v.size());
     ++runs;
   }
-  std::printf("%zu mutated inputs in %.0f s: no crash\n", runs, seconds);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%zu mutated inputs in %.0f s (seed %llu): no crash\n", runs, took, static_cast<unsigned long long>(seed));
   return 0;
 }
