@@ -4,7 +4,10 @@
 // mutates the inputs (bit flips, byte edits, insertions, deletions, splices) until either
 // ends, a smoke run of the target; --seed K (default 1) picks the mutations. A crash aborts
 // the process; ctest reports it. With --keep FILE each mutated input is written to FILE
-// before it runs, so a crash leaves it there (the makings of a regression input).
+// before it runs, so a crash leaves it there (the makings of a regression input). With
+// --crashes DIR each mutated input runs in a child process, and one that crashes is written
+// to DIR (crash-K, K its number in the sequence) while the run goes on, for triage: a target
+// that meets a known crash in a library can still be searched for crashes in the project.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -13,6 +16,9 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+
+#include <sys/wait.h>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -56,7 +62,7 @@ int main(int argc, char** argv) {
   double seconds = 0;
   std::size_t max_runs = 0;  // 0: until --seconds ends
   std::uint64_t seed = 1;
-  std::string keep;
+  std::string keep, crashes;
   std::vector<std::vector<std::uint8_t>> inputs;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -70,6 +76,11 @@ int main(int argc, char** argv) {
     }
     if (arg == "--seed" && a + 1 < argc) {
       seed = std::stoull(argv[++a]);
+      continue;
+    }
+    if (arg == "--crashes" && a + 1 < argc) {
+      crashes = argv[++a];
+      std::filesystem::create_directories(crashes);
       continue;
     }
     if (arg == "--keep" && a + 1 < argc) {
@@ -91,7 +102,7 @@ int main(int argc, char** argv) {
   std::printf("replayed %zu inputs\n", inputs.size());
   if ((seconds <= 0 && max_runs == 0) || inputs.empty()) return 0;
   std::mt19937_64 g(seed);
-  std::size_t runs = 0;
+  std::size_t runs = 0, crashed = 0;
   const auto start = std::chrono::steady_clock::now();
   const auto end = start + std::chrono::duration<double>(seconds > 0 ? seconds : 1e12);
   while (std::chrono::steady_clock::now() < end && (max_runs == 0 || runs < max_runs)) {
@@ -101,10 +112,35 @@ int main(int argc, char** argv) {
       std::ofstream k(keep, std::ios::binary | std::ios::trunc);
       k.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size()));
     }
-    LLVMFuzzerTestOneInput(v.data(), v.size());
     ++runs;
+    if (crashes.empty()) {
+      LLVMFuzzerTestOneInput(v.data(), v.size());
+      continue;
+    }
+    std::fflush(nullptr);
+    const pid_t child = fork();
+    if (child == 0) {
+      LLVMFuzzerTestOneInput(v.data(), v.size());
+      _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    for (const char* ext : {".h5", ".csv", ".toml"}) {  // the child's scratch file (fuzz_input.hpp)
+      std::error_code ec;
+      std::filesystem::remove(std::filesystem::temp_directory_path() / ("lf_fuzz_" + std::to_string(child) + ext), ec);
+    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
+    ++crashed;
+    const auto f = std::filesystem::path(crashes) / ("crash-" + std::to_string(runs));
+    std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size()));
+    std::printf("input %zu crashed (%s %d): %s\n", runs, WIFSIGNALED(status) ? "signal" : "exit",
+                WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status), f.c_str());
   }
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu mutated inputs in %.0f s (seed %llu): no crash\n", runs, took, static_cast<unsigned long long>(seed));
-  return 0;
+  if (crashed == 0)
+    std::printf("%zu mutated inputs in %.0f s (seed %llu): no crash\n", runs, took, static_cast<unsigned long long>(seed));
+  else
+    std::printf("%zu mutated inputs in %.0f s (seed %llu): %zu crashed, kept in %s\n", runs, took,
+                static_cast<unsigned long long>(seed), crashed, crashes.c_str());
+  return crashed == 0 ? 0 : 1;
 }
