@@ -27,6 +27,32 @@ double attr_or(const H5Reader& in, const std::string& obj, const std::string& na
   }
 }
 
+// A run file's datasets are read together, so their shapes must agree; a damaged or foreign
+// file is refused here, naming the dataset, instead of tripping the analysis' preconditions
+// (found by the h5 fuzz target: /columns/n and /columns/vz of different lengths).
+std::vector<std::size_t> dims(const H5Reader& in, const std::string& name, std::size_t rank) {
+  auto d = in.shape(name);
+  if (d.size() != rank)
+    throw InputError(fmt::format("'{}': dataset '{}' has {} dimensions, {} expected", in.path().string(), name,
+                                 d.size(), rank));
+  return d;
+}
+std::vector<double> real_sized(const H5Reader& in, const std::string& name, std::size_t want, const std::string& like) {
+  auto v = in.real(name);
+  if (v.size() != want)
+    throw InputError(fmt::format("'{}': dataset '{}' has {} values, {} expected from the shape of '{}'",
+                                 in.path().string(), name, v.size(), want, like));
+  return v;
+}
+// A stored step or count that the analysis divides by or steps with.
+double attr_positive(const H5Reader& in, const std::string& obj, const std::string& name, bool zero_ok = false) {
+  const double v = in.attr_real(obj, name);
+  if (!std::isfinite(v) || v < 0 || (v == 0 && !zero_ok))
+    throw InputError(fmt::format("'{}': attribute '{}' of '{}' is {}, a {} number expected", in.path().string(),
+                                 name, obj, v, zero_ok ? "non-negative" : "positive"));
+  return v;
+}
+
 // Time average of a series with its blocking error, NaN entries left out.
 MeanError finite_mean(const std::vector<double>& x) {
   std::vector<double> f;
@@ -58,16 +84,16 @@ Frame merge_frames(const std::vector<double>& vz, const std::vector<double>& cou
 
 void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r,
                 double A_omega) {
-  const auto shape = in.shape("/fields/vz");
-  const std::size_t nz = shape.at(0), nx = shape.at(1);
-  const double samples = in.attr_real("/fields", "samples");
-  const auto ci = convection_intensity(in.real("/fields/vz"), in.real("/fields/count"), nz, nx, samples,
-                                       opt.min_occupancy);
+  const auto shape = dims(in, "/fields/vz", 2);
+  const std::size_t nz = shape[0], nx = shape[1], per = nz * nx;
+  const double samples = attr_positive(in, "/fields", "samples", true);
+  const auto ci = convection_intensity(in.real("/fields/vz"), real_sized(in, "/fields/count", per, "/fields/vz"), nz,
+                                       nx, samples, opt.min_occupancy);
   // errors: C of each block of observe.block_dt, regrouped into opt.blocks parts
-  const auto bvz = in.real("/fields/block_vz");
-  const auto bcnt = in.real("/fields/block_count");
   const auto bs = in.real("/fields/block_samples");
-  const std::size_t nb = bs.size(), per = nz * nx;
+  const std::size_t nb = bs.size();
+  const auto bvz = real_sized(in, "/fields/block_vz", nb * per, "/fields/block_samples and /fields/vz");
+  const auto bcnt = real_sized(in, "/fields/block_count", nb * per, "/fields/block_samples and /fields/vz");
   const std::size_t B = std::min<std::size_t>(static_cast<std::size_t>(opt.blocks), nb);
   for (std::size_t p = 0; p < B; ++p) {
     const Frame f = merge_frames(bvz, bcnt, bs, per, p * nb / B, (p + 1) * nb / B);
@@ -76,7 +102,7 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
   const auto e = over_blocks(r.C_blocks);
   j["C_mean"] = ci.C;
   j["C_err"] = e.error;
-  j["C_z"] = ci.row >= 0 ? in.real("/fields/z").at(static_cast<std::size_t>(ci.row)) : kNaN;
+  j["C_z"] = ci.row >= 0 ? real_sized(in, "/fields/z", nz, "/fields/vz")[static_cast<std::size_t>(ci.row)] : kNaN;
   j["C_star"] = ci.C / A_omega;
   j["C_star_err"] = e.error / A_omega;
   j["field_samples"] = samples;
@@ -84,12 +110,16 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
   // (the paper's Fig. fig:FluctuatingConvection: "each averaged over 5 oscillation periods"),
   // made exactly from the stored windows (count-weighted means of consecutive windows), so
   // that the windows themselves can stay as short as F_v needs; then its time average.
-  const auto ws = in.shape("/fields/window_vz");
-  const std::size_t nw = ws.at(0), wper = ws.at(1) * ws.at(2);
+  const auto ws = dims(in, "/fields/window_vz", 3);
+  const std::size_t nw = ws[0], wper = ws[1] * ws[2];
   const double stored = attr_or(in, "/fields", "window_periods", 1.0);
-  const auto group = static_cast<std::size_t>(std::max(1.0, std::round(opt.c_window_periods / stored)));
-  const auto wt = in.real("/fields/window_t"), wvz = in.real("/fields/window_vz"),
-             wcnt = in.real("/fields/window_count"), wsmp = in.real("/fields/window_samples");
+  if (!(stored > 0) || !std::isfinite(stored))
+    throw InputError(fmt::format("'{}': attribute 'window_periods' of '/fields' is {}, a positive number expected",
+                                 in.path().string(), stored));
+  const auto group = static_cast<std::size_t>(std::clamp(std::round(opt.c_window_periods / stored), 1.0, 1e9));
+  const auto wt = real_sized(in, "/fields/window_t", nw, "/fields/window_vz"), wvz = in.real("/fields/window_vz"),
+             wcnt = real_sized(in, "/fields/window_count", nw * wper, "/fields/window_vz"),
+             wsmp = real_sized(in, "/fields/window_samples", nw, "/fields/window_vz");
   std::vector<double> gvz, gcnt, gsmp;
   r.t_windows.clear();
   for (std::size_t w0 = 0; w0 + group <= nw; w0 += group) {
@@ -101,7 +131,7 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
     for (std::size_t w = w0; w < w0 + group; ++w) t += wt[w] / static_cast<double>(group);
     r.t_windows.push_back(t);
   }
-  r.C_t = convection_series(gvz, gcnt, gsmp, ws.at(1), ws.at(2), opt.min_occupancy);
+  r.C_t = convection_series(gvz, gcnt, gsmp, ws[1], ws[2], opt.min_occupancy);
   j["C_t_window_periods"] = static_cast<double>(group) * stored;
   const auto ct = finite_mean(r.C_t);
   j["C_t_mean"] = ct.mean;
@@ -111,9 +141,9 @@ void convection(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
 }
 
 void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r) {
-  const auto shape = in.shape("/fields/window_vz");
-  const std::size_t nw = shape.at(0), nb = shape.at(1) * shape.at(2);
-  const double dt = in.attr_real("/fields", "window_duration");
+  const auto shape = dims(in, "/fields/window_vz", 3);
+  const std::size_t nw = shape[0], nb = shape[1] * shape[2];
+  const double dt = attr_positive(in, "/fields", "window_duration");
   j["windows"] = nw;
   j["window_duration"] = dt;
   if (nw < 8) {
@@ -123,8 +153,9 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
     j["tau_v_resolved"] = false;
     return;
   }
-  const auto vx = in.real("/fields/window_vx"), vz = in.real("/fields/window_vz");
-  const auto cnt = in.real("/fields/window_count"), ws = in.real("/fields/window_samples");
+  const auto vx = real_sized(in, "/fields/window_vx", nw * nb, "/fields/window_vz"), vz = in.real("/fields/window_vz");
+  const auto cnt = real_sized(in, "/fields/window_count", nw * nb, "/fields/window_vz"),
+             ws = real_sized(in, "/fields/window_samples", nw, "/fields/window_vz");
   std::vector<double> occ(nb, 0.0);
   double stot = 0;
   for (double s : ws) stot += s;
@@ -164,12 +195,13 @@ void correlation(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json&
 // The mode k of the short-time v_z at the window-grid row nearest height z, as [window][x]
 // (the "height" reading of v_z(x, t)); empty when the run has fewer than two windows.
 std::vector<double> window_row(const H5Reader& in, double z, std::size_t& nwx, double& wdx) {
-  const auto ws = in.shape("/fields/window_vz");
-  const std::size_t nw = ws.at(0), nwz = ws.at(1);
-  nwx = ws.at(2);
-  const auto wz = in.real("/fields/wz"), wx = in.real("/fields/wx");
+  const auto ws = dims(in, "/fields/window_vz", 3);
+  const std::size_t nw = ws[0], nwz = ws[1];
+  nwx = ws[2];
+  const auto wz = real_sized(in, "/fields/wz", nwz, "/fields/window_vz"),
+             wx = real_sized(in, "/fields/wx", nwx, "/fields/window_vz");
   wdx = nwx > 1 ? wx[1] - wx[0] : 1.0;
-  if (nw < 2 || !std::isfinite(z) || nwz == 0) return {};
+  if (nw < 2 || !std::isfinite(z) || nwz == 0 || nwx == 0) return {};
   std::size_t row = 0;
   for (std::size_t i = 1; i < nwz; ++i)
     if (std::abs(wz[i] - z) < std::abs(wz[row] - z)) row = i;
@@ -203,7 +235,7 @@ void amplitudes(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
         throw InputError(fmt::format("'{}': the height reading of A_c needs at least two short-time windows",
                                      in.path().string()));
       r.A_c = height;
-      r.t_A = in.real("/fields/window_t");
+      r.t_A = real_sized(in, "/fields/window_t", height.size(), "/fields/window_vz");
       break;
   }
   j["velocity_field"] = name_of(opt.velocity_field);
@@ -228,20 +260,26 @@ void amplitudes(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& 
 }
 
 void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, AnalysisResult& r, double omega) {
-  const auto shape = in.shape("/columns/n");
-  const std::size_t nt = shape.at(0), nx = shape.at(1);
-  const double dx = in.attr_real("/columns", "column_dx");
+  const auto shape = dims(in, "/columns/n", 2);
+  const std::size_t nt = shape[0], nx = shape[1];
+  const double dx = attr_positive(in, "/columns", "column_dx");
   j["column_samples"] = nt;
   if (nt < 2 || nx < 2) throw InputError(fmt::format("'{}': too few column samples ({}) to analyse",
                                                      in.path().string(), nt));
   const auto n = in.real("/columns/n");
-  const auto vz = in.real("/columns/vz");
-  r.t_columns = in.real("/columns/t");
+  const auto vz = real_sized(in, "/columns/vz", nt * nx, "/columns/n");
+  r.t_columns = real_sized(in, "/columns/t", nt, "/columns/n");
   r.t_A = r.t_columns;
   double N = 0;
   for (std::size_t x = 0; x < nx; ++x) N += n[x];
+  if (!(N > 0) || !std::isfinite(N))
+    throw InputError(fmt::format("'{}': dataset '/columns/n' counts {} particles in its first sample",
+                                 in.path().string(), N));
   StructureFactor sf(nx, dx);
   r.sk = sf.compute(n, 0, nt, N, opt.k_max);
+  if (!std::isfinite(r.sk.k_c))
+    throw InputError(fmt::format("'{}': S(k) of '/columns/n' has no maximum (its counts are not finite)",
+                                 in.path().string()));
   std::vector<double> kc, sm;
   const std::size_t B = static_cast<std::size_t>(opt.blocks);
   if (B >= 2 && nt / B >= 2)
@@ -262,8 +300,8 @@ void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, 
 
 void lfo(const H5Reader& in, nlohmann::json& j, AnalysisResult& r, double omega, double transient) {
   const auto t = in.real("/com/t");
-  const auto z = in.real("/com/z_cm_floor");
-  const double dt = in.attr_real("/com", "sample_dt");
+  const auto z = real_sized(in, "/com/z_cm_floor", t.size(), "/com/t");
+  const double dt = attr_positive(in, "/com", "sample_dt");
   std::size_t i0 = 0;
   while (i0 < t.size() && t[i0] < transient) ++i0;
   std::vector<double> zz(z.begin() + static_cast<std::ptrdiff_t>(i0), z.end());

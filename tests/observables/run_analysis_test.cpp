@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/provenance.hpp"
 #include "common/scene.hpp"
@@ -153,4 +154,25 @@ TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
   // its step of the imposed mode; the integer counts' distortion moves it a little
   EXPECT_NEAR(r.summary["k_c"].get<double>(), 2.0 / 50.0, 0.1 / (8 * 50.0));
   EXPECT_NEAR(r.summary["lambda_c"].get<double>() * r.summary["k_c"].get<double>(), 1.0, 1e-12);
+}
+
+// A run file whose datasets disagree in shape is refused by name, not handed to the analysis
+// (the h5 fuzz target's input: a real run file with /columns/n's length changed from 75 to 4171
+// rows, which made mode_amplitude throw std::invalid_argument out of analyze_run).
+TEST(RunAnalysis, DatasetsOfDisagreeingShapeAreRefusedByName) {
+  const auto f = std::filesystem::path(LF_SOURCE_DIR) / "tests/fuzz/regressions/h5/h5-columns-shape.h5";
+  ASSERT_TRUE(std::filesystem::exists(f)) << f;
+  {
+    lf::H5Reader in(f);
+    ASSERT_EQ(in.shape("/columns/n").at(0), 4171u);
+    ASSERT_EQ(in.shape("/columns/vz").at(0), 75u);
+  }
+  try {
+    (void)analysis::analyze_run(f);
+    ADD_FAILURE() << "analysed";
+  } catch (const lf::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'/columns/vz' has 450 values, 25026 expected from the shape of '/columns/n'"), std::string::npos)
+        << m;
+  }
 }
