@@ -137,12 +137,23 @@ invariant 'v = f["checkpoint/vy"][()]; v[2] = float("nan"); f["checkpoint/vy"][.
 invariant 'f["checkpoint"].attrs["format_version"] = 7' \
   "format_version 7; this build reads format_version 2" "a newer format"
 
-# 5. a giant scene is refused before any work, in well under a second
-t0=$(date +%s%N)
-expect_exit 2 "giant scene" -- "$LF" granular run "$SCENE" --set particles.n=100000000 --out "$W/giant" --quiet
-t1=$(date +%s%N)
-ms=$(( (t1 - t0) / 1000000 ))
-[[ $ms -lt 1000 ]] || fail "the giant scene took $ms ms to refuse"
+# 5. a giant scene is refused before any work, in well under a second. The time is taken over
+# the program's own start, measured by a refusal at parse time (an out-of-range key): under
+# a sanitizer build, or on a loaded machine, the start alone can take most of a second.
+min_ms() {  # min_ms WHAT -- command: the fastest of two refusals, in ms
+  local what=$1 best=999999 t0 t1
+  shift 2
+  for _ in 1 2; do
+    t0=$(date +%s%N)
+    expect_exit 2 "$what" -- "$@"
+    t1=$(date +%s%N)
+    (( (t1 - t0) / 1000000 < best )) && best=$(( (t1 - t0) / 1000000 ))
+  done
+  echo $best
+}
+start_ms=$(min_ms "out-of-range key" -- "$LF" granular run "$SCENE" --set particles.n=-1 --out "$W/giant" --quiet)
+ms=$(min_ms "giant scene" -- "$LF" granular run "$SCENE" --set particles.n=100000000 --out "$W/giant" --quiet)
+(( ms - start_ms < 1000 )) || fail "the giant scene took $ms ms to refuse ($start_ms ms for a refusal at parse time)"
 grep -q "too large, refused before any work" "$W/err" && grep -q "cells (.*): estimate 4e+08, limit 2e+08" "$W/err" \
   || fail "giant scene: the message must state estimates and limits: $(cat "$W/err")"
 [[ ! -e "$W/giant/RUN.h5" ]] || fail "the refused scene left a file"

@@ -11,8 +11,14 @@ d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 flags="--oversubscribe"
 [ "$(id -u)" = 0 ] && flags="$flags --allow-run-as-root"
-timeout 240 mpirun $flags -n 2 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/mpi" --json \
-  >"$d/mpi.json" 2>"$d/mpi.log"
+# Under AddressSanitizer (make test-asan) leak checking is off for the MPI ranks only: OpenMPI's
+# plugins are unloaded before LeakSanitizer reports, so their allocations cannot be symbolised
+# or suppressed by library (tests/fuzz/lsan.supp). The one-process sweep below keeps it on.
+rc=0
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+  timeout 240 mpirun $flags -n 2 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/mpi" --json \
+  >"$d/mpi.json" 2>"$d/mpi.log" || rc=$?
+[ $rc -eq 0 ] || { echo "FAIL: mpirun -n 2 exited $rc"; tail -n 40 "$d/mpi.log"; exit 1; }
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/one" --json >/dev/null 2>&1
 grep -q "rank 1/2 runs 1 of 2 points" "$d/mpi.log" || { echo "FAIL: rank 1 did not run a point"; cat "$d/mpi.log"; exit 1; }
 grep -q "rank 0/2 runs 1 of 2 points" "$d/mpi.log" || { echo "FAIL: rank 0 did not run a point"; cat "$d/mpi.log"; exit 1; }
