@@ -1,5 +1,6 @@
 #include "common/h5.hpp"
 #include "common/h5_heap_check.hpp"
+#include "common/h5_stored_size.hpp"
 #include "common/machine.hpp"
 
 #include <hdf5.h>
@@ -651,6 +652,17 @@ hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
   if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
   return readable(H5Dopen2(file, name.c_str(), H5P_DEFAULT), r.path(), name);
 }
+// A dataset about to be read as numbers: opened, and its stored size checked (h5_stored_size.hpp).
+hid_t open_numbers(hid_t file, const H5Reader& r, const std::string& name) {
+  const hid_t d = open_dataset(file, r, name);
+  try {
+    check_stored_size(d, r.path(), name);
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
+  return d;
+}
 }  // namespace
 
 std::vector<std::size_t> H5Reader::shape(const std::string& name) const {
@@ -674,13 +686,7 @@ std::size_t H5Reader::count(const std::string& name, std::size_t element) const 
 bool H5Reader::rows_readable(const std::string& name, std::size_t rows) const {
   if (rows == 0) return true;
   (void)count(name, sizeof(double));  // a damaged shape is refused before any buffer
-  hid_t d = open_dataset(file_, *this, name);
-  try {
-    check_stored_size(d, path_, name);
-  } catch (...) {
-    H5Dclose(d);
-    throw;
-  }
+  hid_t d = open_numbers(file_, *this, name);
   hid_t sp = H5Dget_space(d);
   const int nd = H5Sget_simple_extent_ndims(sp);
   bool ok = true;  // a scalar is no series: nothing to check
@@ -711,13 +717,7 @@ bool H5Reader::rows_readable(const std::string& name, std::size_t rows) const {
 
 std::vector<double> H5Reader::real(const std::string& name) const {
   const std::size_t n = count(name, sizeof(double));
-  hid_t d = open_dataset(file_, *this, name);
-  try {
-    check_stored_size(d, path_, name);
-  } catch (...) {
-    H5Dclose(d);
-    throw;
-  }
+  hid_t d = open_numbers(file_, *this, name);
   std::vector<double> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
   const bool numeric = is_numeric(d);
@@ -729,13 +729,7 @@ std::vector<double> H5Reader::real(const std::string& name) const {
 
 std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
   const std::size_t n = count(name, sizeof(std::int64_t));
-  hid_t d = open_dataset(file_, *this, name);
-  try {
-    check_stored_size(d, path_, name);
-  } catch (...) {
-    H5Dclose(d);
-    throw;
-  }
+  hid_t d = open_numbers(file_, *this, name);
   std::vector<std::int64_t> v(n);
   const herr_t s = n ? H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
   const bool numeric = is_numeric(d);

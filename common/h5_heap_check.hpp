@@ -1,6 +1,5 @@
 #pragma once
-// Guards in front of libhdf5's reads: variable-length strings, and the stored sizes of
-// numbers and fixed-length strings (check_stored_size).
+// A guard in front of libhdf5's reads of variable-length strings.
 //
 // A variable-length string is stored as a reference (length, address of a global heap
 // collection, object index) and its bytes in that collection. libhdf5 1.10 (Debian 12) parses
@@ -33,11 +32,6 @@ namespace lf {
 // Returns false where the dataset could not be located, and nothing was checked.
 bool check_vlen_heap(std::int64_t file, std::int64_t dataset, const std::filesystem::path& path,
                      const std::string& name);
-
-// Before H5Dread of numbers or fixed-length strings: throws InputError where the stored type
-// or bytes would make libhdf5 copy past its buffers (numbers of other than 1 to 8 bytes; a
-// compact or contiguous dataset storing fewer bytes than its shape needs). See h5_heap_check.cpp.
-void check_stored_size(std::int64_t dataset, const std::filesystem::path& path, const std::string& name);
 
 // file: an open HDF5 handle (for its size); `what` names the read for the message, e.g.
 // "attribute 'names' of '/checkpoint'".

@@ -9,6 +9,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/h5_heap_check.hpp"
+#include "common/h5_stored_size.hpp"
 
 namespace lf {
 
@@ -82,7 +83,7 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
       }
     } else {
       const std::size_t w = H5Tget_size(t);
-      try {  // a damaged width or layout must not reach H5Dread (h5_heap_check.hpp)
+      try {  // a damaged width or layout must not reach H5Dread (h5_stored_size.hpp)
         (void)count(name, w + sizeof(std::string));
         check_stored_size(d, path_, name);
       } catch (...) {
