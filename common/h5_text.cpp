@@ -20,6 +20,16 @@ hid_t vlen_utf8() {
   H5Tset_cset(t, H5T_CSET_UTF8);
   return t;
 }
+// Closes the handles text() opened, on every way out (a guard may throw before H5Dread).
+struct TextHandles {
+  hid_t d, t, sp, mt = -1;
+  ~TextHandles() {
+    if (mt >= 0) H5Tclose(mt);
+    H5Sclose(sp);
+    H5Tclose(t);
+    H5Dclose(d);
+  }
+};
 }  // namespace
 
 void H5Writer::text_dataset(const std::string& name, const std::vector<std::string>& values, const std::string& dim,
@@ -54,26 +64,19 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
   (void)count(name, sizeof(std::string) + sizeof(char*));  // a damaged shape is refused before any buffer
   const hid_t d = H5Dopen2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT);
   if (d < 0) throw InputError(fmt::format("'{}': cannot open dataset '{}'", path_.string(), name));
-  const hid_t t = H5Dget_type(d), sp = H5Dget_space(d);
+  TextHandles h{d, H5Dget_type(d), H5Dget_space(d)};
+  const hid_t t = h.t, sp = h.sp;
   hsize_t n = 0;
   bool ok = H5Tget_class(t) == H5T_STRING && H5Sget_simple_extent_ndims(sp) == 1;
   std::vector<std::string> v;
   if (ok) {
     H5Sget_simple_extent_dims(sp, &n, nullptr);
     v.resize(n);
-    const hid_t mt = H5Tcopy(H5T_C_S1);
+    const hid_t mt = h.mt = H5Tcopy(H5T_C_S1);
     H5Tset_cset(mt, H5Tget_cset(t));  // no ASCII <-> UTF-8 conversion
     if (H5Tis_variable_str(t) > 0) {
-      try {
-        // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
-        if (!check_vlen_heap(file_, d, path_, name)) check_heaps("dataset '" + name + "'");
-      } catch (...) {
-        H5Tclose(mt);
-        H5Sclose(sp);
-        H5Tclose(t);
-        H5Dclose(d);
-        throw;
-      }
+      // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
+      if (!check_vlen_heap(file_, d, path_, name)) check_heaps("dataset '" + name + "'");
       H5Tset_size(mt, H5T_VARIABLE);
       std::vector<char*> buf(n, nullptr);
       ok = n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0;
@@ -83,16 +86,9 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
       }
     } else {
       const std::size_t w = H5Tget_size(t);
-      try {  // a damaged width or layout must not reach H5Dread (h5_stored_size.hpp)
-        (void)count(name, w + sizeof(std::string));
-        check_stored_size(d, path_, name);
-      } catch (...) {
-        H5Tclose(mt);
-        H5Sclose(sp);
-        H5Tclose(t);
-        H5Dclose(d);
-        throw;
-      }
+      // a damaged width or layout must not reach H5Dread (h5_stored_size.hpp)
+      (void)count(name, w + sizeof(std::string));
+      check_stored_size(d, path_, name);
       H5Tset_size(mt, w);
       H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop a full-width last character
       std::vector<char> buf(n * w + 1, '\0');
@@ -103,11 +99,7 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
         while (!v[i].empty() && v[i].back() == ' ') v[i].pop_back();
       }
     }
-    H5Tclose(mt);
   }
-  H5Sclose(sp);
-  H5Tclose(t);
-  H5Dclose(d);
   if (!ok) throw InputError(fmt::format("'{}': dataset '{}' is not a 1-D text column", path_.string(), name));
   return v;
 }
