@@ -1,5 +1,6 @@
 #include "common/h5.hpp"
 #include "common/h5_heap_check.hpp"
+#include "common/h5_probe.hpp"
 #include "common/h5_stored_size.hpp"
 #include "common/machine.hpp"
 
@@ -612,7 +613,14 @@ void H5Writer::commit() {
 H5Reader::H5Reader(const fs::path& path) : path_(path) {
   quiet_once();
   if (std::error_code ec; !fs::exists(path, ec)) throw InputError(fmt::format("no such file '{}'", path.string()));
+  refused_ = probe_in_child(path).refused;  // libhdf5 may crash on damaged metadata: let it do so elsewhere first
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  // A checking process that another thread started may for a moment hold a copy of this
+  // file's descriptor, and with it libhdf5's lock on it (h5_probe.hpp): try again, briefly.
+  for (int retry = 0; file_ < 0 && retry < 3; ++retry) {
+    ::usleep(20000);
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
   if (file_ < 0) throw InputError(fmt::format("'{}' is not a readable HDF5 file", path.string()));
 }
 
@@ -621,6 +629,12 @@ H5Reader::~H5Reader() {
 }
 
 bool H5Reader::exists(const std::string& p) const { return path_exists(file_, p); }
+
+std::string H5Reader::refused(const std::string& name) const {
+  if (refused_.empty()) return {};
+  const auto it = refused_.find(!name.empty() && name[0] == '/' ? name : "/" + name);
+  return it == refused_.end() ? std::string() : it->second;
+}
 
 namespace {
 bool is_numeric(hid_t d) {
@@ -649,6 +663,7 @@ void check_read_size(const fs::path& file, const std::string& name, std::size_t 
                                  file.string(), name, n, bytes, limit));
 }
 hid_t open_dataset(hid_t file, const H5Reader& r, const std::string& name) {
+  if (const std::string m = r.refused(name); !m.empty()) throw InputError(m);
   if (!r.exists(name)) throw InputError(fmt::format("'{}' has no dataset '{}'", r.path().string(), name));
   return readable(H5Dopen2(file, name.c_str(), H5P_DEFAULT), r.path(), name);
 }

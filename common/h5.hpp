@@ -20,6 +20,7 @@
 // so a checkpoint writes only what changed since the last one.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -150,6 +151,12 @@ class H5Reader {
   std::filesystem::path path_;
   std::int64_t file_ = -1;
   mutable bool heaps_checked_ = false;
+  // datasets the probe (h5_probe.hpp) found with chunk records libhdf5 must not read -> message
+  std::map<std::string, std::string> refused_;
+
+ public:
+  // The probe's message for a dataset it refused ("" if none); `name` with or without its "/".
+  std::string refused(const std::string& name) const;
 };
 
 }  // namespace lf

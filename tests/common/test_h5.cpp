@@ -142,3 +142,49 @@ TEST(H5, CompactDatasetShorterThanItsShapeIsRefused) {
   lf::H5Reader g(good);
   EXPECT_EQ(g.real("/x"), (std::vector<double>{1.5, 2.5, 3.5}));
 }
+
+// libhdf5 1.10.8's Fletcher32 filter reads a chunk's checksum from its last 4 bytes without
+// checking that it has 4: a chunk record of 1 byte (the h5 fuzz target's input, kept as
+// h5-fletcher32-short-chunk.h5) made H5Dread read far past the buffer. Here the damage is made
+// with libhdf5's own direct chunk write: chunk 1 of 3 stores 1 byte, the others their values
+// and a true checksum (written by the filter), so only the short chunk can be the refusal.
+TEST(H5, ChecksummedChunkShorterThanItsChecksumIsRefused) {
+  const fs::path found = fs::path(LF_SOURCE_DIR) / "tests/fuzz/regressions/h5/h5-fletcher32-short-chunk.h5";
+  ASSERT_TRUE(fs::exists(found)) << found;
+  EXPECT_THROW((void)lf::H5Reader(found).real("/t_A"), lf::InputError);  // its 75 doubles in 1 byte
+
+  const fs::path path = fs::temp_directory_path() / "lf_test_h5_short_chunk.h5";
+  auto make = [&](bool damage) {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t n = 12, c = 4;
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = 0.5 * static_cast<double>(i);
+    const hid_t sp = H5Screate_simple(1, &n, nullptr), dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 1, &c);
+    H5Pset_fletcher32(dcpl);
+    const hid_t d = H5Dcreate2(file, "x", H5T_IEEE_F64LE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+    if (damage) {
+      const hsize_t at = 4;
+      const unsigned char one = 0x2a;
+      EXPECT_GE(H5Dwrite_chunk(d, H5P_DEFAULT, 0, &at, 1, &one), 0);
+    }
+    H5Dclose(d);
+    H5Pclose(dcpl);
+    H5Sclose(sp);
+    H5Fclose(file);
+    return x;
+  };
+  const auto x = make(false);
+  EXPECT_EQ(lf::H5Reader(path).real("/x"), x);
+  make(true);
+  try {
+    (void)lf::H5Reader(path).real("/x");
+    ADD_FAILURE() << "the short chunk was read";
+  } catch (const lf::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("dataset '/x'"), std::string::npos) << m;
+    EXPECT_NE(m.find("chunk at (4) stores 1 bytes"), std::string::npos) << m;
+  }
+  fs::remove(path);
+}

@@ -1,0 +1,353 @@
+// libhdf5 reads a file's metadata in a child process first (h5_probe.hpp).
+#include "common/h5_probe.hpp"
+
+#include <hdf5.h>
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <functional>
+#include <cstring>
+#include <mutex>
+#include <map>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+#include "common/h5_heap_check.hpp"
+#include "common/h5_stored_size.hpp"
+
+extern char** environ;
+
+namespace lf {
+namespace {
+
+// The child's walk. Nothing it reads is kept; it exists to meet libhdf5's crashes here.
+struct Walk {
+  hid_t file = -1;
+  std::filesystem::path path;
+  bool heaps_checked = false, heaps_bad = false;
+  bool chunks = true;  // the first pass looks up every chunk record; the second only reopens
+  std::map<std::string, std::string>* refused = nullptr;  // dataset -> check_checksummed_chunks' message
+
+  // This program's own checks refuse what they know before libhdf5 reads it; here a refusal
+  // only means "not read in the child", and the parent's reader meets the same check.
+  bool heaps(const std::string& what) {
+    if (!heaps_checked) {
+      heaps_checked = true;
+      try {
+        check_all_heaps(file, path, what);
+      } catch (const InputError&) {
+        heaps_bad = true;
+      }
+    }
+    return !heaps_bad;
+  }
+
+  // Reads n values of type t (from an attribute or a dataset) the way H5Reader would.
+  template <class Read>
+  void values(hid_t t, hssize_t n, const std::string& what, Read read) {
+    if (n <= 0) return;
+    const H5T_class_t c = H5Tget_class(t);
+    const std::size_t size = H5Tget_size(t);
+    const auto count = static_cast<std::size_t>(n);
+    if (c == H5T_INTEGER || c == H5T_FLOAT) {
+      if (size == 0 || size > 8 || count * 8 > kProbeReadBytes) return;
+      std::vector<double> v(count);
+      (void)read(H5T_NATIVE_DOUBLE, v.data());
+    } else if (c == H5T_STRING && H5Tis_variable_str(t) > 0) {
+      if (count * sizeof(char*) > kProbeReadBytes || !heaps(what)) return;
+      const hid_t m = H5Tcopy(H5T_C_S1);
+      H5Tset_size(m, H5T_VARIABLE);
+      H5Tset_cset(m, H5T_CSET_UTF8);
+      std::vector<char*> v(count, nullptr);
+      if (read(m, v.data()) >= 0) {
+        const hsize_t dims = count;
+        const hid_t sp = H5Screate_simple(1, &dims, nullptr);
+        H5Dvlen_reclaim(m, sp, H5P_DEFAULT, v.data());
+        H5Sclose(sp);
+      }
+      H5Tclose(m);
+    } else if (c == H5T_STRING) {
+      if (size == 0 || count * size > kProbeReadBytes) return;
+      std::vector<char> v(count * size);
+      const hid_t m = H5Tcopy(t);
+      (void)read(m, v.data());
+      H5Tclose(m);
+    }
+    // other classes (references, compounds of dimension scales) this program never reads
+  }
+
+  void attributes(hid_t object, const std::string& where) {
+    hsize_t idx = 0;
+    struct Ctx {
+      Walk* w;
+      const std::string* where;
+    } ctx{this, &where};
+    H5Aiterate2(
+        object, H5_INDEX_NAME, H5_ITER_NATIVE, &idx,
+        [](hid_t loc, const char* name, const H5A_info_t*, void* data) -> herr_t {
+          auto* c = static_cast<Ctx*>(data);
+          const hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+          if (a < 0) return 0;
+          const hid_t t = H5Aget_type(a), sp = H5Aget_space(a);
+          if (t >= 0 && sp >= 0)
+            c->w->values(t, H5Sget_simple_extent_npoints(sp),
+                         fmt::format("attribute '{}' of '{}'", name, *c->where),
+                         [&](hid_t m, void* buf) { return H5Aread(a, m, buf); });
+          if (sp >= 0) H5Sclose(sp);
+          if (t >= 0) H5Tclose(t);
+          H5Aclose(a);
+          return 0;
+        },
+        &ctx);
+  }
+
+  void dataset(hid_t d, const std::string& name) {
+    const hid_t t = H5Dget_type(d), sp = H5Dget_space(d);
+    if (t >= 0 && sp >= 0) {
+      const H5T_class_t c = H5Tget_class(t);
+      const bool vlen = c == H5T_STRING && H5Tis_variable_str(t) > 0;
+      bool checked = true;
+      try {
+        if (vlen) {
+          if (!check_vlen_heap(file, d, path, name)) checked = heaps("dataset '" + name + "'");
+        } else if (refused->count(name)) {
+          checked = false;
+        } else {
+          check_stored_size(d, path, name);
+          if (chunks) {
+            try {
+              check_checksummed_chunks(d, path, name);
+            } catch (const InputError& e) {
+              (*refused)[name] = e.what();
+              throw;
+            }
+          }
+        }
+      } catch (const InputError&) {
+        checked = false;
+      }
+      if (checked)
+        values(t, H5Sget_simple_extent_npoints(sp), "dataset '" + name + "'",
+               [&](hid_t m, void* buf) { return H5Dread(d, m, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); });
+    }
+    if (sp >= 0) H5Sclose(sp);
+    if (t >= 0) H5Tclose(t);
+  }
+
+  void all() {
+    file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file < 0) return;  // not HDF5: the caller's own open says so
+    const hid_t root = H5Oopen(file, "/", H5P_DEFAULT);
+    if (root >= 0) {
+      attributes(root, "/");
+      H5Oclose(root);
+    }
+    H5Ovisit2(
+        file, H5_INDEX_NAME, H5_ITER_NATIVE,
+        [](hid_t loc, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+          auto* w = static_cast<Walk*>(data);
+          if (std::strcmp(name, ".") == 0) return 0;
+          const std::string full = std::string("/") + name;
+          const hid_t o = H5Oopen(loc, name, H5P_DEFAULT);
+          if (o < 0) return 0;
+          w->attributes(o, full);
+          if (info->type == H5O_TYPE_DATASET) w->dataset(o, full);
+          if (info->type == H5O_TYPE_GROUP) {
+            H5G_info_t g;
+            (void)H5Gget_info(o, &g);
+          }
+          H5Oclose(o);
+          return 0;
+        },
+        this, H5O_INFO_BASIC);
+    H5Fclose(file);
+    file = -1;
+  }
+};
+
+// The child's report, one line per refused dataset: its name, a tab, the message.
+[[noreturn]] void child(const std::filesystem::path& path, int out) {
+  // the parent's handlers (a checkpoint on SIGINT) are not the child's
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  int status = 0;
+  std::map<std::string, std::string> refused;
+  try {
+    for (int pass = 0; pass < 2; ++pass) {  // the file closed and reopened between
+      Walk w;
+      w.path = path;
+      w.chunks = pass == 0;
+      w.refused = &refused;
+      w.all();
+    }
+  } catch (...) {
+    status = 3;  // none is expected: every check's refusal is caught where it is made
+  }
+  std::string report;
+  for (const auto& [name, message] : refused) report += name + '\t' + message + '\n';
+  for (std::size_t at = 0; at < report.size();) {
+    const ssize_t k = ::write(out, report.data() + at, report.size() - at);
+    if (k <= 0) break;
+    at += static_cast<std::size_t>(k);
+  }
+  _exit(status);  // no atexit handlers, no flush of the parent's buffers
+}
+
+// A file's version: its identity and times, and a hash of its first and last 64 KiB (the
+// superblock and, in this program's files, the newest metadata), since a file rewritten within
+// the file system's clock tick keeps its times.
+using Version = std::tuple<dev_t, ino_t, off_t, long, long, long, long, std::size_t>;
+
+std::size_t ends_hash(const std::filesystem::path& path, off_t size) {
+  constexpr off_t kEnd = 1 << 16;
+  std::string bytes(static_cast<std::size_t>(std::min(size, 2 * kEnd)), '\0');
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  const off_t head = std::min(size, kEnd), tail = static_cast<off_t>(bytes.size()) - head;
+  ssize_t got = ::pread(fd, bytes.data(), static_cast<std::size_t>(head), 0);
+  if (tail > 0 && got == head) got += ::pread(fd, bytes.data() + head, static_cast<std::size_t>(tail), size - tail);
+  ::close(fd);
+  return got == static_cast<ssize_t>(bytes.size()) ? std::hash<std::string>{}(bytes) : 0;
+}
+std::mutex probed_mutex;
+std::map<Version, ProbeResult> probed;
+
+// Whether this process runs one thread (/proc/self/task has one entry). Then a plain fork is
+// safe: no other thread can hold libhdf5's global lock (it is built thread-safe) or open a file
+// while the child holds copies of the descriptors.
+bool single_threaded() {
+  DIR* d = ::opendir("/proc/self/task");
+  if (!d) return false;
+  int n = 0;
+  while (const dirent* e = ::readdir(d))
+    if (e->d_name[0] != '.') ++n;
+  ::closedir(d);
+  return n == 1;
+}
+
+constexpr const char* kChildFile = "LF_H5_PROBE_FILE";
+constexpr const char* kChildSeconds = "LF_H5_PROBE_SECONDS";
+
+// The other way in: this program started again by probe_in_child (posix_spawn of
+// /proc/self/exe with kChildFile set, its report on standard output). It runs before main, so
+// it works for every program linked with this library (leidenfrost, the tests, the fuzz
+// targets) and touches nothing of theirs.
+__attribute__((constructor)) void child_entry() {
+  const char* file = std::getenv(kChildFile);
+  if (!file) return;
+  const char* seconds = std::getenv(kChildSeconds);
+  alarm(seconds ? static_cast<unsigned>(std::strtoul(seconds, nullptr, 10)) : 60u);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  child(file, 1);
+}
+
+// Starts the child: forked when this process has one thread, else a fresh copy of this program
+// (a fork of a threaded process could inherit libhdf5's lock held by another thread, and hang).
+pid_t start_child(const std::filesystem::path& path, unsigned seconds, int out, int in) {
+  if (single_threaded()) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::close(in);
+      alarm(seconds);
+      child(path, out);
+    }
+    return pid;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out, 1);
+  // the parent's other descriptors (other threads' HDF5 files, with their locks) stay here
+  posix_spawn_file_actions_addclosefrom_np(&actions, 3);
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, "LF_H5_PROBE_", 12) != 0) env.emplace_back(*e);
+  env.push_back(std::string(kChildFile) + "=" + path.string());
+  env.push_back(std::string(kChildSeconds) + "=" + std::to_string(seconds));
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  char name[] = "leidenfrost-h5-probe";
+  char* argv[] = {name, nullptr};
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv, envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    errno = rc;
+    return -1;
+  }
+  return pid;
+}
+
+}  // namespace
+
+ProbeResult probe_in_child(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  const Version v{st.st_dev,          st.st_ino,          st.st_size,         st.st_mtim.tv_sec,
+                  st.st_mtim.tv_nsec, st.st_ctim.tv_sec,  st.st_ctim.tv_nsec, ends_hash(path, st.st_size)};
+  {
+    std::lock_guard<std::mutex> lock(probed_mutex);
+    if (const auto it = probed.find(v); it != probed.end()) return it->second;
+  }
+  // a backstop only (the heap walk refuses the one hang known): 30 s and 1 s per 10 MB
+  const unsigned seconds = 30 + static_cast<unsigned>(st.st_size / 10'000'000);
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw RunError(fmt::format("cannot check '{}': pipe: {}", path.string(), std::strerror(errno)));
+  const pid_t pid = start_child(path, seconds, fds[1], fds[0]);
+  if (pid < 0) {
+    const int e = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw RunError(fmt::format("cannot check '{}': starting the checking process: {}", path.string(), std::strerror(e)));
+  }
+  ::close(fds[1]);
+  std::string report;
+  char buf[4096];
+  for (;;) {
+    const ssize_t k = ::read(fds[0], buf, sizeof buf);
+    if (k > 0) {
+      report.append(buf, static_cast<std::size_t>(k));
+    } else if (k < 0 && errno == EINTR) {
+      continue;
+    } else {
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    ProbeResult r;
+    std::istringstream lines(report);
+    for (std::string line; std::getline(lines, line);)
+      if (const auto tab = line.find('\t'); tab != std::string::npos) r.refused[line.substr(0, tab)] = line.substr(tab + 1);
+    std::lock_guard<std::mutex> lock(probed_mutex);
+    probed[v] = r;
+    return r;
+  }
+  const std::string how =
+      WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM
+          ? fmt::format("did not finish in {} s", seconds)
+      : WIFSIGNALED(status) ? fmt::format("was killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)))
+                            : fmt::format("stopped with exit status {}", WEXITSTATUS(status));
+  throw InputError(fmt::format("'{}' is damaged: libhdf5, reading its metadata in a checking process, {} (the file "
+                               "was not read here)",
+                               path.string(), how));
+}
+
+}  // namespace lf

@@ -1,0 +1,45 @@
+#pragma once
+// A file's metadata read by libhdf5 in a child process before this process reads it.
+//
+// libhdf5 1.10.8 (Debian 12) crashes on some damaged metadata before any of this program's
+// code sees a value: a group's v2 B-tree address changed by one byte makes its metadata
+// accumulator copy from an address that wraps past 2^64 (SIGSEGV), and a damaged global heap
+// made a later attribute read touch memory freed when the file was closed (both found by the
+// h5 fuzz target: tests/fuzz/regressions/h5/). Neither can be refused from the file's bytes
+// without re-implementing libhdf5's parser, and a damaged run file must be refused, not crash
+// the program that was asked to resume or analyse it.
+//
+// probe_in_child forks; the child opens the file, visits every object and link, opens every
+// dataset (its type, shape, filters and chunk records) and reads every attribute and every
+// dataset of up to kProbeReadBytes, twice, closing the file between (the use-after-free came at
+// a reopen), then exits. It reads nothing that this program's own checks refuse
+// (check_stored_size, check_all_heaps, check_vlen_heap): those refusals are the parent's to
+// make, where a resume may still fall back to an earlier checkpoint. If the child is killed by a
+// signal, exits otherwise than cleanly, or runs past its time, the parent throws InputError
+// naming the file and what stopped the child. No value read in the child is used.
+//
+// The probe runs once per file and version (device, inode, size, modification and change
+// times, a hash of the first and last 64 KiB) in a process; a file that the program writes is
+// probed again when next opened. check_checksummed_chunks (h5_stored_size.hpp) runs here only,
+// so H5Reader, which always probes first, relies on it.
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace lf {
+
+inline constexpr std::size_t kProbeReadBytes = std::size_t{1} << 20;
+
+// What the child found that the parent must refuse when it reads it: the datasets whose chunk
+// records check_checksummed_chunks refused (absolute path -> message). The walk goes on past
+// them, and only these are read by libhdf5 nowhere, so a resume can still read the rest.
+struct ProbeResult {
+  std::map<std::string, std::string> refused;
+};
+
+// Throws InputError as above; returns when the child finished (with nothing refused when the
+// file is not one libhdf5 opens: the caller's own open says so).
+ProbeResult probe_in_child(const std::filesystem::path& path);
+
+}  // namespace lf
