@@ -610,14 +610,30 @@ void H5Writer::commit() {
 
 // ---------------- H5Reader ----------------
 
+namespace {
+// Whether libhdf5's last error stack holds "unable to lock file".
+bool lock_failed() {
+  bool locked = false;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+        if (e->min_num == H5E_CANTLOCKFILE) *static_cast<bool*>(data) = true;
+        return 0;
+      },
+      &locked);
+  return locked;
+}
+}  // namespace
+
 H5Reader::H5Reader(const fs::path& path) : path_(path) {
   quiet_once();
   if (std::error_code ec; !fs::exists(path, ec)) throw InputError(fmt::format("no such file '{}'", path.string()));
   refused_ = probe_in_child(path).refused;  // libhdf5 may crash on damaged metadata: let it do so elsewhere first
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   // A checking process that another thread started may for a moment hold a copy of this
-  // file's descriptor, and with it libhdf5's lock on it (h5_probe.hpp): try again, briefly.
-  for (int retry = 0; file_ < 0 && retry < 3; ++retry) {
+  // file's descriptor, and with it libhdf5's lock on it (h5_probe.hpp): try again, briefly,
+  // when the lock is what failed.
+  for (int retry = 0; file_ < 0 && retry < 3 && lock_failed(); ++retry) {
     ::usleep(20000);
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   }
