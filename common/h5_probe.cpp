@@ -181,9 +181,14 @@ struct Walk {
 
 // The child's report, one line per refused dataset: its name, a tab, the message.
 [[noreturn]] void child(const std::filesystem::path& path, int out) {
-  // the parent's handlers (a checkpoint on SIGINT) are not the child's
-  signal(SIGINT, SIG_DFL);
-  signal(SIGTERM, SIG_DFL);
+  // The parent's handlers are not the child's: a checkpoint on SIGINT, and a sanitizer's or
+  // libFuzzer's report of a crash (libFuzzer's would write the parent's input out as a crash
+  // of its own). A crash in libhdf5 here is the expected way out: it must kill the child.
+  for (int sig : {SIGINT, SIGTERM, SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGALRM, SIGXCPU})
+    signal(sig, SIG_DFL);
+  sigset_t all;
+  sigemptyset(&all);
+  sigprocmask(SIG_SETMASK, &all, nullptr);
   int status = 0;
   std::map<std::string, std::string> refused;
   try {
