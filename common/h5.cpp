@@ -646,6 +646,12 @@ H5Reader::~H5Reader() {
 
 bool H5Reader::exists(const std::string& p) const { return path_exists(file_, p); }
 
+void H5Reader::check_chunks_once(std::int64_t dataset, const std::string& name) const {
+  if (chunks_checked_.count(name)) return;
+  check_checksummed_chunks(dataset, path_, name);
+  chunks_checked_.insert(name);
+}
+
 std::string H5Reader::refused(const std::string& name) const {
   if (refused_.empty()) return {};
   const auto it = refused_.find(!name.empty() && name[0] == '/' ? name : "/" + name);
@@ -688,6 +694,7 @@ hid_t open_numbers(hid_t file, const H5Reader& r, const std::string& name) {
   const hid_t d = open_dataset(file, r, name);
   try {
     check_stored_size(d, r.path(), name);
+    r.check_chunks_once(d, name);
   } catch (...) {
     H5Dclose(d);
     throw;

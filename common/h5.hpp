@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -153,6 +154,11 @@ class H5Reader {
   mutable bool heaps_checked_ = false;
   // datasets the probe (h5_probe.hpp) found with chunk records libhdf5 must not read -> message
   std::map<std::string, std::string> refused_;
+  mutable std::set<std::string> chunks_checked_;  // datasets whose chunk records were looked up
+
+ public:
+  // Looks up the chunk records of an open dataset (check_checksummed_chunks), once per dataset.
+  void check_chunks_once(std::int64_t dataset, const std::string& name) const;
 
  public:
   // The probe's message for a dataset it refused ("" if none); `name` with or without its "/".

@@ -39,7 +39,7 @@ struct Walk {
   hid_t file = -1;
   std::filesystem::path path;
   bool heaps_checked = false, heaps_bad = false;
-  bool chunks = true;  // the first pass looks up every chunk record; the second only reopens
+  bool chunks = true;  // the first pass looks up chunk records; the second only reopens
   std::map<std::string, std::string>* refused = nullptr;  // dataset -> check_checksummed_chunks' message
 
   // This program's own checks refuse what they know before libhdf5 reads it; here a refusal
@@ -128,7 +128,11 @@ struct Walk {
           checked = false;
         } else {
           check_stored_size(d, path, name);
-          if (chunks) {
+          // only the datasets read here: a run file's 40 000 chunk lookups take a second or more
+          // (h5_stored_size.hpp), and the reader looks up those of each dataset it reads
+          const double bytes = static_cast<double>(std::max<hssize_t>(H5Sget_simple_extent_npoints(sp), 0)) *
+                               static_cast<double>(std::max<std::size_t>(H5Tget_size(t), 1));
+          if (chunks && bytes <= static_cast<double>(kProbeReadBytes)) {
             try {
               check_checksummed_chunks(d, path, name);
             } catch (const InputError& e) {

@@ -20,8 +20,9 @@
 //
 // The probe runs once per file and version (device, inode, size, modification and change
 // times, a hash of the first and last 64 KiB) in a process; a file that the program writes is
-// probed again when next opened. check_checksummed_chunks (h5_stored_size.hpp) runs here only,
-// so H5Reader, which always probes first, relies on it.
+// probed again when next opened. The child looks up the chunk records
+// (check_checksummed_chunks, h5_stored_size.hpp) of the datasets it reads; H5Reader looks up
+// those of every other dataset when it first reads it.
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -33,7 +34,7 @@ inline constexpr std::size_t kProbeReadBytes = std::size_t{1} << 20;
 
 // What the child found that the parent must refuse when it reads it: the datasets whose chunk
 // records check_checksummed_chunks refused (absolute path -> message). The walk goes on past
-// them, and only these are read by libhdf5 nowhere, so a resume can still read the rest.
+// them, so a resume can still read the rest.
 struct ProbeResult {
   std::map<std::string, std::string> refused;
 };

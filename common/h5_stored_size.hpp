@@ -13,9 +13,8 @@
 // checksum (a chunk record of 1 byte made it read far past the buffer:
 // h5-fletcher32-short-chunk.h5). check_checksummed_chunks looks up every allocated chunk of a
 // dataset that carries the filter and refuses one of under 4 bytes, and a pipeline where the
-// filter is not the last written. A lookup costs about 45 us (libhdf5's B-tree), so a run file
-// of 40 000 chunks takes a second or two: probe_in_child (h5_probe.hpp) does it once per file,
-// before any read, and the readers do not repeat it.
+// filter is not the last written. A lookup costs about 45 us (libhdf5's B-tree; a 393 MB narrow
+// run file has 40 000 chunks), so H5Reader does it once per dataset, when it first reads it.
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -89,6 +89,7 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
       // a damaged width or layout must not reach H5Dread (h5_stored_size.hpp)
       (void)count(name, w + sizeof(std::string));
       check_stored_size(d, path_, name);
+      check_chunks_once(d, name);
       H5Tset_size(mt, w);
       H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop a full-width last character
       std::vector<char> buf(n * w + 1, '\0');
