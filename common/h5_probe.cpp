@@ -30,6 +30,8 @@
 #include "common/h5_stored_size.hpp"
 
 extern char** environ;
+// present only in a sanitizer's runtime (a weak reference is null otherwise)
+extern "C" void __sanitizer_set_death_callback(void (*)(void)) __attribute__((weak));
 
 namespace lf {
 namespace {
@@ -193,6 +195,10 @@ struct Walk {
   sigset_t all;
   sigemptyset(&all);
   sigprocmask(SIG_SETMASK, &all, nullptr);
+  // Under a sanitizer, an error it reports here (libhdf5 reading freed memory through an
+  // intercepted memcpy) would also run libFuzzer's death callback, which writes the parent's
+  // input out as a crash: the child's death is the answer, not a finding.
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   int status = 0;
   std::map<std::string, std::string> refused;
   try {
