@@ -190,8 +190,11 @@ struct Walk {
   // The parent's handlers are not the child's: a checkpoint on SIGINT, and a sanitizer's or
   // libFuzzer's report of a crash (libFuzzer's would write the parent's input out as a crash
   // of its own). A crash in libhdf5 here is the expected way out: it must kill the child.
-  for (int sig : {SIGINT, SIGTERM, SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGALRM, SIGXCPU})
-    signal(sig, SIG_DFL);
+  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGALRM, SIGXCPU}) signal(sig, SIG_DFL);
+  // Ctrl-C reaches the whole process group: the parent stops (with its checkpoint), and the
+  // child, which ends within its time anyway, must not die of it and call the file damaged
+  signal(SIGINT, SIG_IGN);
+  signal(SIGTERM, SIG_IGN);
   sigset_t all;
   sigemptyset(&all);
   sigprocmask(SIG_SETMASK, &all, nullptr);
@@ -355,6 +358,11 @@ ProbeResult probe_in_child(const std::filesystem::path& path) {
     probed[v] = r;
     return r;
   }
+  // killed from outside (the OOM killer, a hangup, a kill of the process group): no verdict
+  if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGKILL || WTERMSIG(status) == SIGHUP ||
+                              WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))
+    throw RunError(fmt::format("cannot check '{}': the checking process was killed by signal {} ({})", path.string(),
+                               WTERMSIG(status), strsignal(WTERMSIG(status))));
   const std::string how =
       WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM
           ? fmt::format("did not finish in {} s", seconds)

@@ -16,7 +16,10 @@
 // (check_stored_size, check_all_heaps, check_vlen_heap): those refusals are the parent's to
 // make, where a resume may still fall back to an earlier checkpoint. If the child is killed by a
 // signal, exits otherwise than cleanly, or runs past its time, the parent throws InputError
-// naming the file and what stopped the child. No value read in the child is used.
+// naming the file and what stopped the child; killed from outside (SIGKILL, SIGHUP, SIGINT,
+// SIGTERM: the OOM killer, a closed terminal) it is no verdict on the file, and the parent
+// throws RunError. The child ignores SIGINT and SIGTERM, which are the parent's to handle. No
+// value read in the child is used.
 //
 // The probe runs once per file and version (device, inode, size, modification and change
 // times, a hash of the first and last 64 KiB) in a process; a file that the program writes is
