@@ -818,6 +818,17 @@ std::string H5Reader::attr_string(const std::string& object, const std::string& 
   const hid_t stored = H5Aget_type(a);
   const bool vlen = stored >= 0 && H5Tis_variable_str(stored) > 0;
   if (stored >= 0) H5Tclose(stored);
+  // one string is read into one pointer: an attribute of more (a damaged dataspace) would have
+  // H5Aread write past it
+  const hid_t space = H5Aget_space(a);
+  const hssize_t points = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+  if (space >= 0) H5Sclose(space);
+  if (points != 1) {
+    H5Aclose(a);
+    H5Oclose(o);
+    throw InputError(fmt::format("'{}': attribute '{}' of '{}' holds {} values, one string is read", path_.string(),
+                                 name, object, points));
+  }
   if (vlen) {
     try {  // libhdf5 gives no file offset for an attribute's heap references (h5_heap_check.hpp)
       check_heaps(fmt::format("attribute '{}' of '{}'", name, object));

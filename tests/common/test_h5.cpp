@@ -188,3 +188,37 @@ TEST(H5, ChecksummedChunkShorterThanItsChecksumIsRefused) {
   }
   fs::remove(path);
 }
+
+// A text attribute is read as one string into one pointer; an attribute of three (a damaged
+// dataspace, or a file not this program's) is refused, not written past the pointer.
+TEST(H5, TextAttributeOfSeveralStringsIsRefused) {
+  const fs::path path = fs::temp_directory_path() / "lf_test_h5_attr_strings.h5";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, H5T_VARIABLE);
+    const hsize_t n = 3;
+    const hid_t sp = H5Screate_simple(1, &n, nullptr);
+    const char* v[3] = {"a", "bb", "ccc"};
+    const hid_t a = H5Acreate2(file, "names", t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, v);
+    H5Aclose(a);
+    const hid_t one = H5Screate(H5S_SCALAR);
+    const hid_t b = H5Acreate2(file, "name", t, one, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(b, t, v);
+    H5Aclose(b);
+    H5Sclose(one);
+    H5Sclose(sp);
+    H5Tclose(t);
+    H5Fclose(file);
+  }
+  lf::H5Reader r(path);
+  EXPECT_EQ(r.attr_string("/", "name"), "a");
+  try {
+    (void)r.attr_string("/", "names");
+    ADD_FAILURE() << "read";
+  } catch (const lf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds 3 values"), std::string::npos) << e.what();
+  }
+  fs::remove(path);
+}
