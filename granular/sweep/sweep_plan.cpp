@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -129,6 +131,19 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   const auto base_seed = static_cast<std::uint64_t>(s.integer("sweep.seed"));
   // Near points differ only in duration and seed count: their seeds come from the same hash,
   // so moving a frequency between the lists keeps its trajectories.
+  // The size is checked before any point is made (the plans fuzz target found 7720 seeds at 9
+  // frequencies, 69 480 points, taking over a minute in the quadratic duplicate check that was
+  // here; 1e5 seeds at a few hundred frequencies would be 1e8 points). A million points is far
+  // beyond any sweep this program could run: the paper's take about a hundred.
+  constexpr double kMaxPoints = 1e6;
+  const double points = static_cast<double>(bcs.size()) *
+                        (static_cast<double>(omegas.size()) * nseeds + static_cast<double>(near.size()) * near_seeds);
+  if (points > kMaxPoints)
+    throw InputError(fmt::format("{}: the sweep has {:.0f} points ({} boundaries x ({} omega x {} seeds + {} near omega "
+                                 "x {} seeds)), more than the limit of {:.0f}",
+                                 file.string(), points, bcs.size(), omegas.size(), nseeds, near.size(), near_seeds,
+                                 kMaxPoints));
+  p.points.reserve(static_cast<std::size_t>(points));
   auto add = [&](const std::string& b, double w, int seeds, double duration) {
     for (int k = 0; k < seeds; ++k) {
       Point pt;
@@ -146,11 +161,13 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
     for (double w : omegas) add(b, w, nseeds, 0.0);
     for (double w : near) add(b, w, near_seeds, near_duration);
   }
-  for (std::size_t i = 0; i < p.points.size(); ++i)
-    for (std::size_t j = i + 1; j < p.points.size(); ++j)
-      if (p.points[i].name == p.points[j].name)
-        throw InputError(fmt::format("{}: point '{}' appears twice (an omega repeated, or in both sweep.omega and sweep.near.omega?)", file.string(),
-                                     p.points[i].name));
+  std::unordered_set<std::string> names;
+  names.reserve(p.points.size());
+  for (const auto& pt : p.points)
+    if (!names.insert(pt.name).second)
+      throw InputError(fmt::format("{}: point '{}' appears twice (an omega repeated, or in both sweep.omega and "
+                                   "sweep.near.omega?)",
+                                   file.string(), pt.name));
   return p;
 }
 

@@ -78,3 +78,25 @@ TEST(SweepPlan, AFrequencyInBothListsIsRefusedByName) {
     EXPECT_NE(m.find(f.string()), std::string::npos) << m;
   }
 }
+
+// A sweep's size is checked before its points are made: 100 000 seeds at 20 frequencies (2e6
+// points) is refused with the count and the limit. Below the limit, the duplicate check finds a
+// repeated frequency among many points (the plans fuzz target's 69 480 points took over a minute
+// in the pairwise check this replaced; the input is tests/fuzz/regressions/plans/).
+TEST(SweepPlan, TooManyPointsAreRefusedBeforeAnyIsMade) {
+  std::string omegas;
+  for (int i = 0; i < 20; ++i) omegas += (i ? ", " : "") + std::to_string(30 + i) + ".0";
+  const fs::path big = write_plan("big.toml", "omega = [" + omegas + "]\nseeds = 100000\n");
+  try {
+    load_plan(big);
+    FAIL() << "2e6 points were accepted";
+  } catch (const lf::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("2000000 points"), std::string::npos) << m;
+    EXPECT_NE(m.find("limit of 1000000"), std::string::npos) << m;
+  }
+  const Plan many = load_plan(write_plan("many.toml", "omega = [" + omegas + "]\nseeds = 5000\n"));
+  EXPECT_EQ(many.points.size(), 100000u);
+  const fs::path repeated = write_plan("repeated.toml", "omega = [" + omegas + ", 30.0]\nseeds = 5000\n");
+  EXPECT_THROW(load_plan(repeated), lf::InputError);
+}
