@@ -275,16 +275,18 @@ __attribute__((constructor)) void child_entry() {
 
 // Starts the child: forked when this process has one thread, else a fresh copy of this program
 // (a fork of a threaded process could inherit libhdf5's lock held by another thread, and hang).
-pid_t start_child(const std::filesystem::path& path, unsigned seconds, int out, int in) {
-  if (single_threaded()) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::close(in);
-      alarm(seconds);
-      child(path, out);
-    }
-    return pid;
+pid_t fork_child(const std::filesystem::path& path, unsigned seconds, int out, int in) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(in);
+    alarm(seconds);
+    child(path, out);
   }
+  return pid;
+}
+
+pid_t start_child(const std::filesystem::path& path, unsigned seconds, int out, int in) {
+  if (single_threaded()) return fork_child(path, seconds, out, in);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out, 1);
@@ -303,10 +305,9 @@ pid_t start_child(const std::filesystem::path& path, unsigned seconds, int out, 
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv, envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    errno = rc;
-    return -1;
-  }
+  // no /proc (a chroot, a container without it): a fork, with its small risk, rather than
+  // no reading at all
+  if (rc != 0) return fork_child(path, seconds, out, in);
   return pid;
 }
 
