@@ -9,7 +9,9 @@
 // without re-implementing libhdf5's parser, and a damaged run file must be refused, not crash
 // the program that was asked to resume or analyse it.
 //
-// probe_in_child forks; the child opens the file, visits every object and link, opens every
+// probe_in_child starts a child process (a fork in a process of one thread; else a fresh copy
+// of this program, since a fork of a threaded one could inherit libhdf5's lock held by another
+// thread). The child opens the file, visits every object and link, opens every
 // dataset (its type, shape, filters and chunk records) and reads every attribute and every
 // dataset of up to kProbeReadBytes, twice, closing the file between (the use-after-free came at
 // a reopen), then exits. It reads nothing that this program's own checks refuse
