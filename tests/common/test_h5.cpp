@@ -197,6 +197,7 @@ TEST(H5, TextAttributeOfSeveralStringsIsRefused) {
     const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     const hid_t t = H5Tcopy(H5T_C_S1);
     H5Tset_size(t, H5T_VARIABLE);
+    H5Tset_cset(t, H5T_CSET_UTF8);  // as this program writes them (libhdf5 converts no ASCII to UTF-8)
     const hsize_t n = 3;
     const hid_t sp = H5Screate_simple(1, &n, nullptr);
     const char* v[3] = {"a", "bb", "ccc"};
