@@ -129,8 +129,6 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   const int near_seeds = s.integer("sweep.near.seeds") > 0 ? static_cast<int>(s.integer("sweep.near.seeds")) : nseeds;
   const double near_duration = s.real("sweep.near.duration");
   const auto base_seed = static_cast<std::uint64_t>(s.integer("sweep.seed"));
-  // Near points differ only in duration and seed count: their seeds come from the same hash,
-  // so moving a frequency between the lists keeps its trajectories.
   // The size is checked before any point is made (the plans fuzz target found 7720 seeds at 9
   // frequencies, 69 480 points, taking over a minute in the quadratic duplicate check that was
   // here; 1e5 seeds at a few hundred frequencies would be 1e8 points). A million points is far
@@ -144,6 +142,8 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
                                  file.string(), points, bcs.size(), omegas.size(), nseeds, near.size(), near_seeds,
                                  kMaxPoints));
   p.points.reserve(static_cast<std::size_t>(points));
+  // Near points differ only in duration and seed count: their seeds come from the same hash,
+  // so moving a frequency between the lists keeps its trajectories.
   auto add = [&](const std::string& b, double w, int seeds, double duration) {
     for (int k = 0; k < seeds; ++k) {
       Point pt;
