@@ -780,8 +780,17 @@ std::vector<std::int64_t> H5Reader::integer(const std::string& name) const {
 std::string H5Reader::string(const std::string& name) const {
   hid_t d = open_dataset(file_, *this, name);
   try {
-    // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
-    if (!check_vlen_heap(file_, d, path_, name)) check_heaps("dataset '" + name + "'");
+    // one string is read into one pointer: a dataset of more would have H5Dread write past it
+    const hid_t sp = H5Dget_space(d);
+    const hssize_t points = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+    if (sp >= 0) H5Sclose(sp);
+    if (points != 1)
+      throw InputError(fmt::format("'{}': dataset '{}' holds {} values, one string is read", path_.string(), name,
+                                   points));
+    // a damaged heap or reference can hang libhdf5 or make it read outside its buffers
+    // (h5_heap_check.hpp)
+    const std::string what = "dataset '" + name + "'";
+    if (!check_vlen_references(file_, d, path_, what)) check_heaps(what);
   } catch (...) {
     H5Dclose(d);
     throw;
@@ -830,8 +839,9 @@ std::string H5Reader::attr_string(const std::string& object, const std::string& 
                                  name, object, points));
   }
   if (vlen) {
-    try {  // libhdf5 gives no file offset for an attribute's heap references (h5_heap_check.hpp)
-      check_heaps(fmt::format("attribute '{}' of '{}'", name, object));
+    try {  // a damaged heap or reference (h5_heap_check.hpp)
+      const std::string what = fmt::format("attribute '{}' of '{}'", name, object);
+      if (!check_vlen_references(file_, a, path_, what)) check_heaps(what);
     } catch (...) {
       H5Aclose(a);
       H5Oclose(o);

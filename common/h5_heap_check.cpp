@@ -101,15 +101,60 @@ void check_all_heaps(std::int64_t file, const std::filesystem::path& path, const
   }
 }
 
-bool check_vlen_heap(std::int64_t file, std::int64_t dataset, const std::filesystem::path& path,
-                     const std::string& name) {
-  const hid_t d = static_cast<hid_t>(dataset);
-  const hid_t type = H5Dget_type(d);
+namespace {
+
+// The tag of the opaque type that the stored references are read into; no other type has it,
+// so the conversion below is never chosen for another read.
+constexpr const char* kRawTag = "leidenfrost: stored variable-length references";
+
+// A conversion from a variable-length string as stored (length, collection address, object
+// index) to an opaque type of the same size: the stored bytes, unchanged. libhdf5 copies the
+// stored form into its conversion buffer and converts in place, so there is nothing to do.
+// It declines every other pair, including the in-memory form of a string (a pointer, of
+// another size), so libhdf5 never dereferences a reference on this path.
+herr_t raw_references(hid_t src, hid_t dst, H5T_cdata_t* cdata, std::size_t, std::size_t, std::size_t, void*, void*,
+                      hid_t) {
+  if (cdata->command != H5T_CONV_INIT) return 0;
+  if (H5Tis_variable_str(src) <= 0 || H5Tget_class(dst) != H5T_OPAQUE || H5Tget_size(src) != H5Tget_size(dst))
+    return -1;
+  char* tag = H5Tget_tag(dst);
+  const bool ours = tag != nullptr && std::strcmp(tag, kRawTag) == 0;
+  if (tag != nullptr) H5free_memory(tag);
+  if (!ours) return -1;
+  cdata->need_bkg = H5T_BKG_NO;
+  return 0;
+}
+
+hid_t raw_reference_type(std::size_t bytes) {
+  const hid_t t = H5Tcreate(H5T_OPAQUE, bytes);
+  if (t >= 0) H5Tset_tag(t, kRawTag);
+  return t;
+}
+
+bool register_raw_references() {
+  static const bool ok = [] {
+    const hid_t src = H5Tcopy(H5T_C_S1);
+    H5Tset_size(src, H5T_VARIABLE);
+    const hid_t dst = raw_reference_type(16);
+    const bool r = H5Tregister(H5T_PERS_SOFT, "leidenfrost_raw_vlen_references", src, dst, raw_references) >= 0;
+    H5Tclose(dst);
+    H5Tclose(src);
+    return r;
+  }();
+  return ok;
+}
+
+}  // namespace
+
+bool check_vlen_references(std::int64_t file, std::int64_t object, const std::filesystem::path& path,
+                           const std::string& what) {
+  const hid_t o = static_cast<hid_t>(object);
+  const bool attribute = H5Iget_type(o) == H5I_ATTR;
+  if (!attribute && H5Iget_type(o) != H5I_DATASET) return false;
+  const hid_t type = attribute ? H5Aget_type(o) : H5Dget_type(o);
   const bool vlen_string = type >= 0 && H5Tis_variable_str(type) > 0;
   if (type >= 0) H5Tclose(type);
   if (!vlen_string) return true;  // fixed-length strings hold their bytes in place
-  const haddr_t offset = H5Dget_offset(d);
-  if (offset == HADDR_UNDEF) return false;  // chunked, compact or not yet written
   const hid_t fcpl = H5Fget_create_plist(static_cast<hid_t>(file));
   if (fcpl < 0) return false;
   std::size_t sizeof_addr = 0, sizeof_size = 0;
@@ -120,34 +165,63 @@ bool check_vlen_heap(std::int64_t file, std::int64_t dataset, const std::filesys
   hsize_t file_size = 0;
   if (H5Fget_filesize(static_cast<hid_t>(file), &file_size) < 0) return false;
 
-  const hid_t sp = H5Dget_space(d);
-  const hssize_t points = H5Sget_simple_extent_npoints(sp);
-  H5Sclose(sp);
+  const hid_t sp = attribute ? H5Aget_space(o) : H5Dget_space(o);
+  const hssize_t points = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+  if (sp >= 0) H5Sclose(sp);
   constexpr std::uint64_t element = 16;  // length, collection address, index
-  const std::uint64_t stored = H5Dget_storage_size(d);
-  const std::uint64_t n = std::min<std::uint64_t>(points > 0 ? static_cast<std::uint64_t>(points) : 0, stored / element);
-  if (n == 0 || offset + n * element > file_size) return true;  // libhdf5 refuses those itself
+  constexpr hssize_t kMaxPoints = hssize_t{1} << 22;  // 64 MiB of references; more: the whole-file walk
+  if (points <= 0) return points == 0;
+  if (points > kMaxPoints) return false;
+  const std::string where = fmt::format("'{}': {} is damaged", path.string(), what);
+  const auto n = static_cast<std::uint64_t>(points);
+  if (!attribute) {
+    // a stored block shorter than its shape is read past its end (as numbers are,
+    // h5_stored_size.hpp); a chunked dataset's chunks are checked by their filters
+    const hid_t dcpl = H5Dget_create_plist(o);
+    const H5D_layout_t layout = dcpl >= 0 ? H5Pget_layout(dcpl) : H5D_LAYOUT_ERROR;
+    if (dcpl >= 0) H5Pclose(dcpl);
+    const bool placed = layout == H5D_COMPACT || (layout == H5D_CONTIGUOUS && H5Dget_offset(o) != HADDR_UNDEF);
+    if (placed && H5Dget_storage_size(o) < n * element)
+      throw InputError(fmt::format("{}: its shape needs {} bytes of references, it stores {}", where, n * element,
+                                   H5Dget_storage_size(o)));
+    if (!placed && layout != H5D_CHUNKED) return true;  // never written: fill values, no reference
+  }
+  if (!register_raw_references()) return false;
+  std::vector<unsigned char> refs(n * element);
+  const hid_t raw = raw_reference_type(element);
+  herr_t s = -1;
+  H5E_BEGIN_TRY {
+    s = attribute ? H5Aread(o, raw, refs.data()) : H5Dread(o, raw, H5S_ALL, H5S_ALL, H5P_DEFAULT, refs.data());
+  }
+  H5E_END_TRY;
+  H5Tclose(raw);
+  if (s < 0) return false;
 
-  const std::string where = fmt::format("'{}': dataset '{}' is damaged", path.string(), name);
   std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> refs;
-  if (!in || !read_at(in, offset, n * element, refs)) return false;
+  if (!in) return false;
   std::map<std::uint64_t, std::map<std::uint64_t, std::uint64_t>> collections;
   for (std::uint64_t i = 0; i < n; ++i) {
     const unsigned char* r = refs.data() + i * element;
     const std::uint64_t length = le(r, 4), addr = le(r + 4, 8), idx = le(r + 12, 4);
     if (length == 0) continue;  // an empty string: libhdf5 does not visit the heap
+    if (addr > file_size)
+      throw InputError(fmt::format("{}: element {} refers to a global heap collection at byte {}, past the file's "
+                                   "end ({} bytes)",
+                                   where, i, addr, file_size));
     const std::uint64_t at = addr + userblock;
     auto c = collections.find(at);
     if (c == collections.end()) c = collections.emplace(at, walk_collection(in, at, file_size, where)).first;
-    const auto o = c->second.find(idx);
-    if (o == c->second.end())
+    // libhdf5 indexes its table of the collection's objects with the stored index unchecked
+    // (H5HG_read): an index past the table reads whatever memory follows it
+    // (tests/fuzz/regressions/h5/h5-vlen-attribute-index.h5)
+    const auto o2 = c->second.find(idx);
+    if (o2 == c->second.end())
       throw InputError(fmt::format("{}: element {} refers to object {} of the global heap collection at byte {}, "
                                    "which does not exist",
                                    where, i, idx, at));
-    if (o->second < length)
+    if (o2->second < length)
       throw InputError(fmt::format("{}: element {} claims {} bytes from object {} at byte {}, which holds {}", where, i,
-                                   length, idx, at, o->second));
+                                   length, idx, at, o2->second));
   }
   return true;
 }

@@ -58,9 +58,19 @@ struct Walk {
     return !heaps_bad;
   }
 
+  // Whether the variable-length strings of an attribute or dataset may be read: their
+  // references checked (check_vlen_references), or else every heap of the file.
+  bool references(hid_t object, const std::string& what) {
+    try {
+      return check_vlen_references(file, object, path, what) || heaps(what);
+    } catch (const InputError&) {
+      return false;
+    }
+  }
+
   // Reads n values of type t (from an attribute or a dataset) the way H5Reader would.
   template <class Read>
-  void values(hid_t t, hssize_t n, const std::string& what, Read read) {
+  void values(hid_t object, hid_t t, hssize_t n, const std::string& what, Read read) {
     if (n <= 0) return;
     const H5T_class_t c = H5Tget_class(t);
     const std::size_t size = H5Tget_size(t);
@@ -70,7 +80,7 @@ struct Walk {
       std::vector<double> v(count);
       (void)read(H5T_NATIVE_DOUBLE, v.data());
     } else if (c == H5T_STRING && H5Tis_variable_str(t) > 0) {
-      if (count * sizeof(char*) > kProbeReadBytes || !heaps(what)) return;
+      if (count * sizeof(char*) > kProbeReadBytes || !references(object, what)) return;
       const hid_t m = H5Tcopy(H5T_C_S1);
       H5Tset_size(m, H5T_VARIABLE);
       H5Tset_cset(m, H5T_CSET_UTF8);
@@ -106,7 +116,7 @@ struct Walk {
           if (a < 0) return 0;
           const hid_t t = H5Aget_type(a), sp = H5Aget_space(a);
           if (t >= 0 && sp >= 0)
-            c->w->values(t, H5Sget_simple_extent_npoints(sp),
+            c->w->values(a, t, H5Sget_simple_extent_npoints(sp),
                          fmt::format("attribute '{}' of '{}'", name, *c->where),
                          [&](hid_t m, void* buf) { return H5Aread(a, m, buf); });
           if (sp >= 0) H5Sclose(sp);
@@ -125,7 +135,7 @@ struct Walk {
       bool checked = true;
       try {
         if (vlen) {
-          if (!check_vlen_heap(file, d, path, name)) checked = heaps("dataset '" + name + "'");
+          checked = references(d, "dataset '" + name + "'");
         } else if (refused->count(name)) {
           checked = false;
         } else {
@@ -147,7 +157,7 @@ struct Walk {
         checked = false;
       }
       if (checked)
-        values(t, H5Sget_simple_extent_npoints(sp), "dataset '" + name + "'",
+        values(d, t, H5Sget_simple_extent_npoints(sp), "dataset '" + name + "'",
                [&](hid_t m, void* buf) { return H5Dread(d, m, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); });
     }
     if (sp >= 0) H5Sclose(sp);
@@ -198,8 +208,8 @@ struct Walk {
   sigset_t all;
   sigemptyset(&all);
   sigprocmask(SIG_SETMASK, &all, nullptr);
-  // Under a sanitizer, an error it reports here (libhdf5 reading freed memory through an
-  // intercepted memcpy) would also run libFuzzer's death callback, which writes the parent's
+  // Under a sanitizer, an error it reports here (libhdf5 reading outside its buffers through
+  // an intercepted memcpy) would also run libFuzzer's death callback, which writes the parent's
   // input out as a crash: the child's death is the answer, not a finding.
   if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   int status = 0;

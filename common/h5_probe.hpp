@@ -3,19 +3,20 @@
 //
 // libhdf5 1.10.8 (Debian 12) crashes on some damaged metadata before any of this program's
 // code sees a value: a group's v2 B-tree address changed by one byte makes its metadata
-// accumulator copy from an address that wraps past 2^64 (SIGSEGV), and a damaged global heap
-// made a later attribute read touch memory freed when the file was closed (both found by the
-// h5 fuzz target: tests/fuzz/regressions/h5/). Neither can be refused from the file's bytes
-// without re-implementing libhdf5's parser, and a damaged run file must be refused, not crash
-// the program that was asked to resume or analyse it.
+// accumulator copy from an address that wraps past 2^64 (SIGSEGV; found by the h5 fuzz target:
+// tests/fuzz/regressions/h5/h5-btree2-address-accum-read.h5). It cannot be refused from the
+// file's bytes without re-implementing libhdf5's parser, and a damaged run file must be
+// refused, not crash the program that was asked to resume or analyse it. (A second input first
+// put here, a heap read that valgrind showed landing in freed memory, proved to be a damaged
+// object index, which is now refused before libhdf5 follows it: h5_heap_check.hpp.)
 //
 // probe_in_child starts a child process (a fork in a process of one thread; else a fresh copy
 // of this program, since a fork of a threaded one could inherit libhdf5's lock held by another
 // thread). The child opens the file, visits every object and link, opens every
 // dataset (its type, shape, filters and chunk records) and reads every attribute and every
-// dataset of up to kProbeReadBytes, twice, closing the file between (the use-after-free came at
-// a reopen), then exits. It reads nothing that this program's own checks refuse
-// (check_stored_size, check_all_heaps, check_vlen_heap): those refusals are the parent's to
+// dataset of up to kProbeReadBytes, twice, closing the file between (some of libhdf5's state
+// outlives a close), then exits. It reads nothing that this program's own checks refuse
+// (check_stored_size, check_vlen_references, check_all_heaps): those refusals are the parent's to
 // make, where a resume may still fall back to an earlier checkpoint. If the child is killed by a
 // signal, exits otherwise than cleanly, or runs past its time, the parent throws InputError
 // naming the file and what stopped the child; killed from outside (SIGKILL, SIGHUP, SIGINT,

@@ -250,10 +250,14 @@ TEST(H5Heap, ChanceHeaderInDataDoesNotRefuseAGoodFile) {
 }
 
 // The input the replay driver kept (bench/results/fuzz.md): a checkpoint whose heap hangs
-// libhdf5 when the `names` attribute of a checkpoint dataset is read.
+// libhdf5 when the `names` attribute of a checkpoint dataset is read. Its damaged collection
+// (at byte 366 587, an object of size 0) holds the checkpoint's strings; the root group's
+// attributes refer to another one, intact, and still read.
 TEST(H5Heap, FuzzerAttributeTimeoutInputIsRefused) {
   const fs::path f = fs::path(LF_SOURCE_DIR) / "tests/fuzz/regressions/h5/h5-timeout-attribute-names.h5";
   ASSERT_TRUE(fs::exists(f)) << f;
   lf::H5Reader r(f);
-  expect_refused_in_time([&] { (void)r.attr_string("/", "program"); }, "attribute 'program' of '/'");
+  expect_refused_in_time([&] { (void)r.attr_string("/checkpoint/real_scalars", "names"); },
+                         "attribute 'names' of '/checkpoint/real_scalars'");
+  EXPECT_EQ(r.attr_string("/", "program"), "leidenfrost");
 }

@@ -73,18 +73,15 @@ bool libhdf5_dies_on(const fs::path& file) {
 }
 }  // namespace
 
-// The two inputs that crash inside libhdf5 1.10.8 (bench/results/fuzz.md): a group's v2 B-tree
-// address one byte off (the metadata accumulator copies from a wrapped address), and a global
-// heap read after the file was closed and reopened. Each is refused with the file named, and
-// this process goes on.
+// The input that crashes inside libhdf5 1.10.8 (bench/results/fuzz.md): a group's v2 B-tree
+// address one byte off (the metadata accumulator copies from a wrapped address). It is refused
+// with the file named, and this process goes on. (The input once listed beside it,
+// h5-vlen-attribute-index-2.h5, is refused before libhdf5 reads it: test_h5_vlen_refs.cpp.)
 TEST(H5Probe, LibraryCrashesBecomeARefusal) {
-  // The use-after-free crashes only in some sequences of reads (the probe's child meets it in
-  // H5Aread -> H5T__conv_vlen -> H5HG_read -> memcpy; the short walk above does not), so only
-  // the B-tree input is checked against the library itself.
-  for (const char* name : {"h5-btree2-address-accum-read.h5", "h5-global-heap-use-after-free.h5"}) {
+  for (const char* name : {"h5-btree2-address-accum-read.h5"}) {
     const fs::path file = kRegressions / name;
     ASSERT_TRUE(fs::exists(file)) << file;
-    if (std::string(name).find("btree2") != std::string::npos && !libhdf5_dies_on(file)) {
+    if (!libhdf5_dies_on(file)) {
       ADD_FAILURE() << name << " no longer crashes libhdf5 here: the probe is untested by it";
       continue;
     }
