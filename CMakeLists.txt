@@ -74,7 +74,7 @@ endfunction()
 
 lf_library(lf_common common
   tomlplusplus::tomlplusplus hdf5::hdf5 hdf5::hdf5_hl nlohmann_json::nlohmann_json
-  fmt::fmt spdlog::spdlog Threads::Threads)
+  fmt::fmt spdlog::spdlog Threads::Threads PkgConfig::FFTW3)
 add_dependencies(lf_common lf_git_revision)
 lf_library(lf_stationary continuum/stationary lf_common GSL::gsl)
 lf_library(lf_sh continuum/sh lf_common lf_stationary PkgConfig::FFTW3

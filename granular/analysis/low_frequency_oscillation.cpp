@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_sf_psi.h>
 
-#include "granular/analysis/fftw_plans.hpp"
+#include "common/fft.hpp"
 
 namespace lf::granular::analysis {
 
@@ -25,7 +26,7 @@ double welch(std::span<const double> z, double dt, std::size_t L, Spectrum& s) {
     w[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(L - 1));
     U += w[i] * w[i];
   }
-  RealFft fft(static_cast<int>(L));
+  lf::RealFft fft(L);
   const std::size_t nf = L / 2 + 1;
   s.power.assign(nf, 0.0);
   // the segment's least-squares line: t = i - (L - 1)/2 makes the two fits independent
@@ -44,8 +45,7 @@ double welch(std::span<const double> z, double dt, std::size_t L, Spectrum& s) {
       fft.real()[i] = (y[i] - mean - slope * (static_cast<double>(i) - tc)) * w[i];
     fft.forward();
     for (std::size_t m = 0; m < nf; ++m) {
-      const auto& c = fft.spectrum()[m];
-      s.power[m] += c[0] * c[0] + c[1] * c[1];
+      s.power[m] += std::norm(fft.spectrum()[m]);
     }
   }
   s.f.resize(nf);

@@ -5,13 +5,13 @@
 #include <complex>
 #include <stdexcept>
 
-#include "granular/analysis/fftw_plans.hpp"
+#include "common/fft.hpp"
 
 namespace lf::granular::analysis {
 
 struct StructureFactor::Fft {
-  explicit Fft(int n) : f(n) {}
-  RealFft f;
+  explicit Fft(std::size_t n) : f(n) {}
+  lf::RealFft f;
 };
 
 // Per FFT bin of bins_: sum over samples of n^ and of |n^|^2.
@@ -35,7 +35,7 @@ StructureFactor::StructureFactor(std::size_t nx, double dx, const StructureFacto
   if (nx < 2 || !(dx > 0)) throw std::invalid_argument("StructureFactor: need nx >= 2 columns of width dx > 0");
   if (grid_.per_harmonic < 1) throw std::invalid_argument("StructureFactor: grid.per_harmonic must be >= 1");
   if (!(grid_.k_min >= 0)) throw std::invalid_argument("StructureFactor: grid.k_min must be >= 0");
-  fft_ = new Fft(static_cast<int>(nx_) * grid_.per_harmonic);
+  fft_ = new Fft(nx_ * static_cast<std::size_t>(grid_.per_harmonic));
 }
 StructureFactor::~StructureFactor() { delete fft_; }
 
@@ -67,15 +67,15 @@ void StructureFactor::prepare(double k_max) {
 
 void StructureFactor::accumulate(std::span<const double> counts, std::size_t t0, std::size_t t1,
                                  const double* ref, Sums& s) {
-  RealFft& f = fft_->f;
+  lf::RealFft& f = fft_->f;
   double* in = f.real();
-  const fftw_complex* out = f.spectrum();
+  const std::complex<double>* out = f.spectrum();
   for (std::size_t t = t0; t < t1; ++t) {
     const double* row = counts.data() + t * nx_;
     for (std::size_t j = 0; j < nx_; ++j) in[j] = row[j] - ref[j];
     f.forward();  // r2c out of place keeps the zero padding of `in`
     for (std::size_t b = 0; b < bins_.size(); ++b) {
-      const std::complex<double> c(out[bins_[b]][0], out[bins_[b]][1]);
+      const std::complex<double> c = out[bins_[b]];
       s.sum[b] += c;
       s.power[b] += std::norm(c);
     }

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <stdexcept>
 
 #include <gsl/gsl_fit.h>
 
-#include "granular/analysis/fftw_plans.hpp"
+#include "common/fft.hpp"
 
 namespace lf::granular::analysis {
 
@@ -21,8 +22,8 @@ int padded_length(std::size_t n) {
 }  // namespace
 
 struct VelocityCorrelation::Fft {
-  explicit Fft(int n) : f(n) {}
-  RealFft f;
+  explicit Fft(std::size_t n) : f(n) {}
+  lf::RealFft f;
 };
 
 VelocityCorrelation::VelocityCorrelation(std::size_t n_windows, std::size_t n_bins, double dt)
@@ -42,19 +43,16 @@ VelocityCorrelationResult VelocityCorrelation::compute(std::span<const double> v
   // acc[m]: sum over bins, components and window pairs (t, t + m) of dv(t) dv(t + m);
   // pairs[m]: how many such pairs had both windows occupied.
   std::vector<double> acc(max_lag + 1, 0.0), pairs(max_lag + 1, 0.0), bin_pairs(max_lag + 1, 0.0);
-  RealFft& f = fft_->f;
-  const int L = f.size();
+  lf::RealFft& f = fft_->f;
+  const int L = static_cast<int>(f.size());
   // lagged sums of a zero-padded series by FFT: in[m] <- sum_t y(t) y(t + m), m <= max_lag
   const auto lag_sums = [&](auto&& value, std::vector<double>& out) {
     double* in = f.real();
     for (int i = 0; i < L; ++i) in[i] = 0.0;
     for (std::size_t w = 0; w < nw_; ++w) in[w] = value(w);
     f.forward();
-    fftw_complex* s = f.spectrum();
-    for (int k = 0; k <= L / 2; ++k) {
-      s[k][0] = s[k][0] * s[k][0] + s[k][1] * s[k][1];
-      s[k][1] = 0.0;
-    }
+    std::complex<double>* s = f.spectrum();
+    for (int k = 0; k <= L / 2; ++k) s[k] = std::norm(s[k]);
     f.backward();  // in[m] = L * sum_t y(t) y(t + m)
     for (std::size_t lag = 0; lag <= max_lag; ++lag) out[lag] += in[lag] / L;
   };
