@@ -41,7 +41,6 @@ struct Walk {
   hid_t file = -1;
   std::filesystem::path path;
   bool heaps_checked = false, heaps_bad = false;
-  bool chunks = true;  // the first pass looks up chunk records; the second only reopens
   std::map<std::string, std::string>* refused = nullptr;  // dataset -> check_checksummed_chunks' message
 
   // This program's own checks refuse what they know before libhdf5 reads it; here a refusal
@@ -144,7 +143,7 @@ struct Walk {
           // (h5_stored_size.hpp), and the reader looks up those of each dataset it reads
           const double bytes = static_cast<double>(std::max<hssize_t>(H5Sget_simple_extent_npoints(sp), 0)) *
                                static_cast<double>(std::max<std::size_t>(H5Tget_size(t), 1));
-          if (chunks && bytes <= static_cast<double>(kProbeReadBytes)) {
+          if (bytes <= static_cast<double>(kProbeReadBytes)) {
             try {
               check_checksummed_chunks(d, path, name);
             } catch (const InputError& e) {
@@ -215,13 +214,10 @@ struct Walk {
   int status = 0;
   std::map<std::string, std::string> refused;
   try {
-    for (int pass = 0; pass < 2; ++pass) {  // the file closed and reopened between
-      Walk w;
-      w.path = path;
-      w.chunks = pass == 0;
-      w.refused = &refused;
-      w.all();
-    }
+    Walk w;
+    w.path = path;
+    w.refused = &refused;
+    w.all();
   } catch (...) {
     status = 3;  // none is expected: every check's refusal is caught where it is made
   }

@@ -14,8 +14,10 @@
 // of this program, since a fork of a threaded one could inherit libhdf5's lock held by another
 // thread). The child opens the file, visits every object and link, opens every
 // dataset (its type, shape, filters and chunk records) and reads every attribute and every
-// dataset of up to kProbeReadBytes, twice, closing the file between (some of libhdf5's state
-// outlives a close), then exits. It reads nothing that this program's own checks refuse
+// dataset of up to kProbeReadBytes, then exits. (It did all this twice, with a close and a
+// reopen between, while a crash at a third open was taken for a use-after-free of a closed
+// file's state; that crash was the unchecked heap index above, and one pass takes a third less
+// time: 0.108 s against 0.159 s for a 393 MB run file.) It reads nothing that this program's own checks refuse
 // (check_stored_size, check_vlen_references, check_all_heaps): those refusals are the parent's to
 // make, where a resume may still fall back to an earlier checkpoint. If the child is killed by a
 // signal, exits otherwise than cleanly, or runs past its time, the parent throws InputError
