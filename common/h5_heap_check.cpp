@@ -214,14 +214,14 @@ bool check_vlen_references(std::int64_t file, std::int64_t object, const std::fi
     // libhdf5 indexes its table of the collection's objects with the stored index unchecked
     // (H5HG_read): an index past the table reads whatever memory follows it
     // (tests/fuzz/regressions/h5/h5-vlen-attribute-index.h5)
-    const auto o2 = c->second.find(idx);
-    if (o2 == c->second.end())
+    const auto found = c->second.find(idx);
+    if (found == c->second.end())
       throw InputError(fmt::format("{}: element {} refers to object {} of the global heap collection at byte {}, "
                                    "which does not exist",
                                    where, i, idx, at));
-    if (o2->second < length)
+    if (found->second < length)
       throw InputError(fmt::format("{}: element {} claims {} bytes from object {} at byte {}, which holds {}", where, i,
-                                   length, idx, at, o2->second));
+                                   length, idx, at, found->second));
   }
   return true;
 }

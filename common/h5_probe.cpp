@@ -134,7 +134,7 @@ struct Walk {
       bool checked = true;
       try {
         if (vlen) {
-          checked = references(d, "dataset '" + name + "'");
+          // its references are checked where it is read (values)
         } else if (refused->count(name)) {
           checked = false;
         } else {

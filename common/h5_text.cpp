@@ -76,7 +76,8 @@ std::vector<std::string> H5Reader::text(const std::string& name) const {
     H5Tset_cset(mt, H5Tget_cset(t));  // no ASCII <-> UTF-8 conversion
     if (H5Tis_variable_str(t) > 0) {
       // a damaged heap can hang libhdf5 (h5_heap_check.hpp)
-      if (!check_vlen_references(file_, d, path_, "dataset '" + name + "'")) check_heaps("dataset '" + name + "'");
+      const std::string what = "dataset '" + name + "'";
+      if (!check_vlen_references(file_, d, path_, what)) check_heaps(what);
       H5Tset_size(mt, H5T_VARIABLE);
       std::vector<char*> buf(n, nullptr);
       ok = n == 0 || H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0;
