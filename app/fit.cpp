@@ -23,7 +23,7 @@ namespace {
 struct FitCli {
   CommonOptions common;
   std::string model = "both";
-  std::string data, samples, boundary, out;
+  std::string data, samples, boundary, branch, out;
   double omega_c = std::nan("");
   bool free_omega_c = false, free_scale = false;
   int bootstrap = 200;
@@ -78,6 +78,7 @@ void run_fit(const FitCli& o) {
     fitting::DataSelection sel;
     sel.want_omega = given_wc || o.free_omega_c;
     sel.boundary = o.boundary;
+    sel.branch = o.branch;
     const auto d = fitting::load_amplitude_data(o.data, sel);
     fitting::FitOptions fo;
     fo.free_omega_c = o.free_omega_c;
@@ -91,8 +92,9 @@ void run_fit(const FitCli& o) {
     j = fitting::to_json(fits);
     if (!o.common.json) print_amplitude_fits(fits);
   } else {
-    if (!std::isnan(o.omega_c) || o.free_omega_c || o.free_scale || !o.boundary.empty())
-      throw InputError("--omega-c, --free-omega-c, --free-scale and --boundary apply to --data, not --samples");
+    if (!std::isnan(o.omega_c) || o.free_omega_c || o.free_scale || !o.boundary.empty() || !o.branch.empty())
+      throw InputError("--omega-c, --free-omega-c, --free-scale, --boundary and --branch apply to --data, not "
+                       "--samples");
     const auto spec = fitting::parse_sample_spec(o.samples);
     const auto all = fitting::load_samples(spec);
     if (o.thin < 1) throw InputError("--thin must be >= 1");
@@ -141,6 +143,9 @@ void register_fit(CLI::App& app) {
                 "fit the amplitude scale s too: the normal form's a = s A_c (the paper's convention: s = 1)");
   cmd->add_option("--boundary", o->boundary,
                   "keep only rows whose 'boundary' column equals this (sweep summaries)");
+  cmd->add_option("--branch", o->branch,
+                  "keep only rows whose 'branch' column equals this (sweep summaries with sweep.axes, e.g. "
+                  "\"ebc drive.amplitude=0.2\")");
   cmd->add_option("--bootstrap", o->bootstrap,
                   "bootstrap replicates to cross-check the standard errors (0: none)");
   cmd->add_option("--seed", o->seed, "seed of the bootstrap");

@@ -44,13 +44,20 @@ void sweep(const SweepCliOptions& o) {
     auto duration = [&](const granular::sweep::Point& p) {
       return plan.scene_of(p).real("run.duration");
     };
-    for (const auto& p : plan.points)
-      pts.push_back({{"name", p.name}, {"omega", p.omega}, {"boundary", p.boundary}, {"seed", p.seed},
-                     {"duration", duration(p)}});
+    for (const auto& p : plan.points) {
+      nlohmann::json axes = nlohmann::json::object();
+      for (const auto& a : p.axes) axes[a.key] = a.value;
+      pts.push_back({{"name", p.name}, {"omega", p.omega}, {"boundary", p.boundary}, {"branch", p.branch()},
+                     {"axes", axes}, {"seed", p.seed}, {"duration", duration(p)}});
+    }
     if (o.common.json) emit_json({{"points", pts}, {"out", plan.out_dir.string()}});
     else
-      for (const auto& p : plan.points)
-        fmt::print("{} omega={} boundary={} seed={} duration={}\n", p.name, p.omega, p.boundary, p.seed, duration(p));
+      for (const auto& p : plan.points) {
+        std::string axes;
+        for (const auto& a : p.axes) axes += fmt::format(" {}={}", a.key, a.text);
+        fmt::print("{} omega={} boundary={}{} seed={} duration={}\n", p.name, p.omega, p.boundary, axes, p.seed,
+                   duration(p));
+      }
     return;
   }
   if (o.summary_only) {  // nothing to summarise is an input error, and leaves no file behind
@@ -113,7 +120,7 @@ void sweep(const SweepCliOptions& o) {
 
 void register_granular_sweep(CLI::App& granular) {
   auto o = std::make_shared<SweepCliOptions>();
-  auto* cmd = granular.add_subcommand("sweep", "run a sweep of scenes (omega x boundaries x seeds)");
+  auto* cmd = granular.add_subcommand("sweep", "run a sweep of scenes (sweep.axes x boundaries x omega x seeds)");
   cmd->add_option("sweep", o->file, "sweep file (TOML), e.g. configs/sweeps/narrow_ebc.toml")->required()
       ->type_name("SWEEP.toml");
   cmd->add_option("--out", o->out, "output directory (overrides sweep.out)")->type_name("DIR");

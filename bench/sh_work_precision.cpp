@@ -98,6 +98,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {  // not a Google Benchmark program: no flags
+    std::fprintf(stderr, "usage: %s [OUT_DIR]   (writes sh_work_precision.csv and sh_stable_dt.csv; default bench/results)\n",
+                 argv[0]);
+    return 2;
+  }
   const std::filesystem::path dir = argc > 1 ? argv[1] : "bench/results";
   std::filesystem::create_directories(dir);
   std::ofstream wp(dir / "sh_work_precision.csv"), sd(dir / "sh_stable_dt.csv");

@@ -6,8 +6,10 @@ const std::vector<SummaryColumn>& sweep_summary_columns() {
   using T = SummaryColumn::Type;
   static const std::vector<SummaryColumn> cols{
       {"omega", T::Real, "sqrt(g/d)", "angular drive frequency"},
-      {"eps", T::Real, "1", "(omega - omega_c) / omega_c, omega_c of the boundary from the two-line construction"},
+      {"eps", T::Real, "1", "(omega - omega_c) / omega_c, omega_c of the point's branch (transition.csv: eps_from)"},
       {"boundary", T::Text, "", "x boundary of the point (pbc, ebc, dbc)"},
+      {"branch", T::Text, "",
+       "the point's branch: its boundary, then each sweep axis as key=value (one omega_c per branch)"},
       {"seed", T::Integer, "1", "run.seed of the point"},
       {"seed_index", T::Integer, "1", "index of the seed among the point's seeds"},
       {"amplitude", T::Real, "d", "drive amplitude A"},

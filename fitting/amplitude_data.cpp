@@ -22,6 +22,27 @@ AmplitudeData amplitude_data(const DataTable& table_in, const DataSelection& sel
       throw InputError(table_in.origin() + ": no row has boundary = '" + sel.boundary + "'");
     table = &filtered;
   }
+  DataTable by_branch;
+  if (!sel.branch.empty()) {
+    if (!table->has_text("branch"))
+      throw InputError(table_in.origin() + ": --branch '" + sel.branch +
+                       "' given but the data has no text column 'branch'");
+    by_branch = table->where("branch", sel.branch);
+    if (by_branch.rows() == 0) throw InputError(table_in.origin() + ": no row has branch = '" + sel.branch + "'");
+    table = &by_branch;
+  }
+  if (table->has_text("branch")) {
+    std::vector<std::string> seen;
+    for (const auto& b : table->text("branch"))
+      if (std::find(seen.begin(), seen.end(), b) == seen.end()) seen.push_back(b);
+    if (seen.size() > 1) {
+      std::string list;
+      for (const auto& b : seen) list += (list.empty() ? "'" : ", '") + b + "'";
+      throw InputError(fmt::format("{}: the rows belong to {} branches ({}), each its own curve: choose one with "
+                                   "--boundary or --branch",
+                                   table_in.origin(), seen.size(), list));
+    }
+  }
   AmplitudeData d;
   d.origin = table->origin();
   std::string xcol;
@@ -61,12 +82,19 @@ AmplitudeData amplitude_data(const DataTable& table_in, const DataSelection& sel
 AmplitudeData merge_seeds(const AmplitudeData& in) {
   std::vector<std::size_t> idx(in.size());
   std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return in.x[a] < in.x[b]; });
+  // NaN abscissae (eps of a branch without omega_c) sort last and stay one row each, for
+  // validate() to name: compared with ==, a NaN matched nothing, not even itself, and the
+  // loop below made no progress (it grew `out` until memory ran out).
+  auto before = [&](std::size_t a, std::size_t b) {
+    const bool na = std::isnan(in.x[a]), nb = std::isnan(in.x[b]);
+    return na || nb ? !na && nb : in.x[a] < in.x[b];
+  };
+  std::stable_sort(idx.begin(), idx.end(), before);
   AmplitudeData out;
   out.abscissa = in.abscissa;
   out.origin = in.origin;
   for (std::size_t k = 0; k < idx.size();) {
-    std::size_t e = k;
+    std::size_t e = k + 1;
     while (e < idx.size() && in.x[idx[e]] == in.x[idx[k]]) ++e;
     const double n = static_cast<double>(e - k);
     double sum = 0, sq = 0, err2 = 0;

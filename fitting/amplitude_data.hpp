@@ -29,12 +29,16 @@ struct DataSelection {
   bool want_omega = false;
   // Keep only rows whose text column `boundary` equals this (sweep summaries list several).
   std::string boundary;
+  // Keep only rows whose text column `branch` equals this (a sweep with axes has several
+  // branches per boundary, e.g. "ebc drive.amplitude=0.2").
+  std::string branch;
 };
 
 // Column names accepted for each role (the first present wins):
 //   eps: "eps";  omega: "omega";  A: "A", "A_c_mean";  A_err: "A_err", "A_c_err".
 // A table with a `seed_index` column (a sweep summary) has its seeds of one point averaged
-// (merge_seeds); elsewhere a repeated abscissa is an error.
+// (merge_seeds); elsewhere a repeated abscissa is an error. Rows of more than one branch
+// (after the selection) are refused: their points would be merged as seeds of one curve.
 AmplitudeData amplitude_data(const DataTable& table, const DataSelection& sel);
 // Rows with equal x merged: mean A, error max(sqrt(sum e_i^2) / n, sd / sqrt(n)).
 AmplitudeData merge_seeds(const AmplitudeData& d);

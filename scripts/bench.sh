@@ -12,8 +12,9 @@ mkdir -p "$out"
 progs=()
 for src in bench/*.cpp; do
   p=$build/bin/$(basename "${src%.cpp}")
-  # Google Benchmark programs only (bench/ also holds peers' drivers that take their own arguments)
-  [[ -x $p ]] && "$p" --benchmark_list_tests=true >/dev/null 2>&1 && progs+=("$p")
+  # Google Benchmark programs only, told by their source: bench/ also holds peers' drivers and
+  # precision studies that take their own arguments (running one to ask would run its study)
+  [[ -x $p ]] && grep -q '#include <benchmark/benchmark.h>' "$src" && progs+=("$p")
 done
 if [[ ${#progs[@]} -eq 0 ]]; then
   echo "bench: no benchmark programs in $build/bin (is libbenchmark-dev installed? scripts/install-deps.sh)" >&2

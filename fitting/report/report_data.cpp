@@ -81,12 +81,15 @@ struct Group {
   DataTable table;
 };
 
+// One curve per branch (a boundary and one combination of the sweep's axes); summaries
+// written before sweeps had axes carry no branch column, and their branch is their boundary.
 std::vector<Group> sweep_groups(const std::string& file, const DataTable& t) {
-  if (!t.has_text("boundary")) return {{stem(file), t}};
+  const char* key = t.has_text("branch") ? "branch" : "boundary";
+  if (!t.has_text(key)) return {{stem(file), t}};
   std::vector<Group> g;
   std::set<std::string> seen;
-  for (const auto& b : t.text("boundary"))
-    if (seen.insert(b).second) g.push_back({stem(file) + " [" + b + "]", t.where("boundary", b)});
+  for (const auto& b : t.text(key))
+    if (seen.insert(b).second) g.push_back({stem(file) + " [" + b + "]", t.where(key, b)});
   return g;
 }
 

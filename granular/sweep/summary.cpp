@@ -12,6 +12,7 @@
 #include "common/provenance.hpp"
 #include "common/summary_columns.hpp"
 #include "common/text_file.hpp"
+#include "granular/scene_schema.hpp"
 #include "granular/sweep/roll_odds.hpp"
 
 namespace lf::granular::sweep {
@@ -55,17 +56,34 @@ nlohmann::json transition_json(const Transition& t) {
 }
 }  // namespace
 
-nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const std::filesystem::path& out) {
+nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, const std::filesystem::path& out) {
+  // A row's branch: its boundary, and its axis values (sweep_plan.hpp); rows written before
+  // sweeps had axes have none, and their branch is their boundary.
+  std::vector<std::string> axis_keys;
+  for (auto& r : rows) {
+    if (!r.contains("branch") || !r["branch"].is_string()) r["branch"] = r.value("boundary", "");
+    if (r.contains("axes") && r["axes"].is_object())
+      for (const auto& [k, v] : r["axes"].items())
+        if (std::find(axis_keys.begin(), axis_keys.end(), k) == axis_keys.end()) axis_keys.push_back(k);
+  }
   std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
-    return std::tuple(a.value("boundary", ""), num(a, "omega"), a.value("seed_index", 0)) <
-           std::tuple(b.value("boundary", ""), num(b, "omega"), b.value("seed_index", 0));
+    return std::tuple(a.value("branch", ""), num(a, "omega"), a.value("seed_index", 0)) <
+           std::tuple(b.value("branch", ""), num(b, "omega"), b.value("seed_index", 0));
   });
+  // A omega, the crossing criterion, with each branch's own A (an axis may vary it); the
+  // plan's A for rows that carry none
+  std::map<std::string, double> amplitude;
+  for (const auto& r : rows) {
+    const double a = num(r, "amplitude");
+    auto& e = amplitude.try_emplace(r["branch"].get<std::string>(), kNaN).first->second;
+    if (std::isfinite(a) && !std::isfinite(e)) e = a;
+  }
   // <C>(omega) per boundary and reading, averaged over seeds; and every run's own S_m, which
   // tells rolls from none whether they stand or drift (transition.hpp)
   std::map<std::string, std::map<std::string, std::map<double, std::pair<double, int>>>> curve;
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> runs;
   for (const auto& r : rows) {
-    auto& [rw, rc] = runs[r.value("boundary", "")];
+    auto& [rw, rc] = runs[r.value("branch", "")];
     rw.push_back(num(r, "omega"));
     rc.push_back(num(r, "S_m"));
   }
@@ -73,16 +91,19 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     for (const auto& [reading, col] : kReadings) {
       const double c = num(r, col);
       if (!std::isfinite(c)) continue;
-      auto& e = curve[r.value("boundary", "")][reading][num(r, "omega")];
+      auto& e = curve[r.value("branch", "")][reading][num(r, "omega")];
       e.first += c;
       e.second += 1;
     }
   nlohmann::json tr = nlohmann::json::object();
   std::string comments,
-      tcsv = "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi,"
+      tcsv = "branch,boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi,"
              "omega_half,omega_half_err,width,width_err\n";
+  std::map<std::string, std::string> boundary_of;
+  for (const auto& r : rows) boundary_of[r["branch"].get<std::string>()] = r.value("boundary", "");
   for (const auto& [b, readings] : curve) {
-    nlohmann::json tb = {{"A", A}};
+    const double A = std::isfinite(amplitude[b]) ? amplitude[b] : A_plan;
+    nlohmann::json tb = {{"A", A}, {"boundary", boundary_of[b]}};
     for (const auto& [reading, col] : kReadings) {
       std::vector<double> w, c;
       if (readings.count(reading))
@@ -137,9 +158,9 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
                               "delta_omega = {:.6g}); <C>_t = A omega at {:.6g}; A = {}\n",
                               b, reading, col, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
                               num(t, "delta_omega"), num(t, "omega_cross"), A);
-      tcsv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                          "{:.10g}\n",
-                          b, reading, A, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
+      tcsv += fmt::format("{},{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},"
+                          "{:.10g},{:.10g}\n",
+                          b, boundary_of[b], reading, A, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
                           num(t, "delta_omega"), num(t, "omega_cross"),
                           from.rfind(reading, 0) == 0 || band.bistable() ? from : "", num(tb, "band_lo"),
                           num(tb, "band_hi"), num(tb, "omega_half"), num(tb, "omega_half_err"), num(tb, "width"),
@@ -156,17 +177,37 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
     comments += fmt::format("# {}: eps from the {} omega_c = {:.6g}\n", b, from, wc);
   }
   for (auto& r : rows) {
-    const std::string b = r.value("boundary", "");
+    const std::string b = r.value("branch", "");
     const double wc = tr.contains(b) ? num(tr[b], "omega_c_eps") : kNaN;
     r["eps"] = std::isfinite(wc) ? (num(r, "omega") - wc) / wc : kNaN;
   }
   const auto& cols = sweep_summary_columns();
   // CSV
   std::string csv = comments;
+  // the axes' columns follow the registry's, one per key, named by the key
+  auto axis_value = [](const nlohmann::json& r, const std::string& k) -> const nlohmann::json* {
+    if (!r.contains("axes") || !r["axes"].is_object() || !r["axes"].contains(k)) return nullptr;
+    return &r["axes"][k];
+  };
+  auto axis_is_text = [&](const std::string& k) {
+    for (const auto& r : rows)
+      if (const auto* v = axis_value(r, k); v && v->is_string()) return true;
+    return false;
+  };
+  auto axis_cell = [&](const nlohmann::json& r, const std::string& k) -> std::string {
+    const auto* v = axis_value(r, k);
+    if (!v) return axis_is_text(k) ? "" : "nan";
+    if (v->is_string()) return v->get<std::string>();
+    if (v->is_boolean()) return v->get<bool>() ? "1" : "0";
+    if (v->is_number_integer()) return fmt::format("{}", v->get<std::int64_t>());
+    return fmt::format("{}", v->get<double>());  // shortest round-trip form
+  };
   for (std::size_t i = 0; i < cols.size(); ++i) csv += (i ? "," : "") + cols[i].name;
+  for (const auto& k : axis_keys) csv += "," + k;
   csv += "\n";
   for (const auto& r : rows) {
     for (std::size_t i = 0; i < cols.size(); ++i) csv += (i ? "," : "") + cell(r, cols[i]);
+    for (const auto& k : axis_keys) csv += "," + axis_cell(r, k);
     csv += "\n";
   }
   std::filesystem::create_directories(out);
@@ -191,9 +232,25 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A, const s
       h.dataset(c.name, v, {"point"}, c.units, c.description);
     }
   }
+  for (const auto& k : axis_keys) {
+    const std::string desc = "sweep axis " + k + " (sweep.axes)";
+    if (axis_is_text(k)) {
+      std::vector<std::string> v;
+      for (const auto& r : rows) v.push_back(axis_cell(r, k));
+      h.text_dataset("/axes/" + k, v, "/point", desc);
+    } else {
+      std::vector<double> v;
+      for (const auto& r : rows) {
+        const std::string c = axis_cell(r, k);
+        v.push_back(c == "nan" ? kNaN : std::stod(c));
+      }
+      h.dataset("/axes/" + k, v, {"/point"}, granular_schema().find(k) ? granular_schema().find(k)->unit : "", desc);
+    }
+  }
   for (const auto& [b, t] : tr.items()) {
     h.group("/transition/" + b);
-    h.attr("/transition/" + b, "A", A);
+    h.attr("/transition/" + b, "A", num(t, "A"));
+    h.attr("/transition/" + b, "boundary", t["boundary"].get<std::string>());
     h.attr("/transition/" + b, "omega_c_eps", num(t, "omega_c_eps"));
     h.attr("/transition/" + b, "eps_from", t["eps_from"].get<std::string>());
     for (const auto& [reading, col] : kReadings)

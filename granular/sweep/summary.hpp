@@ -11,9 +11,13 @@
 // (transition.hpp): C_mean (C of the time-averaged field) and C_t_mean (the time average
 // of C(t)). eps takes the two-line omega_c of C_mean, or of C_t_mean where C_mean gives
 // none, or the crossing <C>_t = A omega as the last resort; which is recorded as eps_from.
-// Files: summary.csv (header line; '#' comment lines give omega_c per boundary),
-// summary.h5 (one dataset per column over the dimension "point"; /transition/<boundary>
-// attributes), transition.csv (one line per boundary and reading).
+// The transition is found per branch: the points of one boundary and one combination of the
+// sweep's axes (sweep_plan.hpp), with that branch's own A in the crossing <C>_t = A omega.
+// Without axes a branch is a boundary, as before axes existed.
+// Files: summary.csv (header line; '#' comment lines give omega_c per branch; after the
+// registry's columns one column per axis, named by its scene key), summary.h5 (one dataset
+// per column over the dimension "point", the axes' under /axes/<key>; /transition/<branch>
+// attributes), transition.csv (one line per branch and reading).
 #include <filesystem>
 #include <vector>
 
@@ -24,7 +28,8 @@
 namespace lf::granular::sweep {
 
 // rows: result.json objects of run_point (the analysis's scalars plus omega, boundary,
-// seed, ...). Fills "eps" in each row and returns {"transitions": {...}, "rows": [...]}.
+// branch, axes, seed, ...). Fills "eps" in each row and returns {"transitions": {...},
+// "rows": [...]}. `amplitude`: A of rows that carry no "amplitude".
 nlohmann::json write_summary(std::vector<nlohmann::json> rows, double amplitude, const std::filesystem::path& out_dir);
 
 }  // namespace lf::granular::sweep

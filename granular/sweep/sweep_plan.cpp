@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "granular/scene_schema.hpp"
+#include "granular/sweep/sweep_axes.hpp"
 
 namespace lf::granular::sweep {
 
@@ -30,6 +31,10 @@ SceneSchema build() {
   s.real("sweep.near.duration", 0.0, 0.0, 1e12, "sqrt(d/g)", "run.duration of the near points (0: sweep.duration)");
   s.integer("sweep.near.seeds", 0, 0, 100000, "seeds per (boundary, omega) of the near points (0: sweep.seeds)");
   s.string_list("sweep.set", {}, {}, "extra key=value settings applied to every point's scene");
+  s.string_list("sweep.axes", {}, {},
+                "further axes, each \"KEY = [VALUE, ...]\" over one scalar scene key: the points are their "
+                "product with the boundaries, frequencies and seeds; one branch (omega_c, delta omega) per "
+                "combination and boundary");
   s.string("sweep.out", "sweep", "output directory (relative: to the working directory)");
   s.integer("sweep.workers", 0, 0, 4096, "simultaneous points on this machine (0: every core)");
   s.real("analysis.min_occupancy", 0.1, 0.0, 1e6, "1",
@@ -74,13 +79,19 @@ const SceneSchema& sweep_schema() {
   return s;
 }
 
-std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index) {
+std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index,
+                         const std::vector<AxisValue>& axes) {
   std::uint64_t h = base;
   std::uint64_t x = Rng::splitmix64(h);
-  for (char c : boundary) {
-    h = x ^ static_cast<unsigned char>(c);
-    x = Rng::splitmix64(h);
-  }
+  auto mix = [&](const std::string& s) {
+    for (char c : s) {
+      h = x ^ static_cast<unsigned char>(c);
+      x = Rng::splitmix64(h);
+    }
+  };
+  mix(boundary);
+  // each axis as "key=literal", separated so that ("a", "bc") and ("ab", "c") differ
+  for (const auto& a : axes) mix("\x1f" + a.key + "=" + a.literal);
   h = x ^ std::bit_cast<std::uint64_t>(omega);
   x = Rng::splitmix64(h);
   h = x ^ static_cast<std::uint64_t>(seed_index);
@@ -121,6 +132,12 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   p.amplitude = base.real("drive.amplitude");
   std::vector<std::string> bcs = s.string_list("sweep.boundaries");
   if (bcs.empty()) bcs.push_back(base.str("box.x_boundary"));
+  const std::vector<Axis> axes = parse_axes(s.string_list("sweep.axes"), p.sets, file.string());
+  double combinations = 1;
+  for (const auto& a : axes) {
+    p.axis_keys.push_back(a.key);
+    combinations *= static_cast<double>(a.values.size());
+  }
   const auto& omegas = s.real_list("sweep.omega");
   const auto& near = s.real_list("sweep.near.omega");
   if (omegas.empty() && near.empty())
@@ -134,33 +151,44 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   // here; 1e5 seeds at a few hundred frequencies would be 1e8 points). A million points is far
   // beyond any sweep this program could run: the paper's take about a hundred.
   constexpr double kMaxPoints = 1e6;
-  const double points = static_cast<double>(bcs.size()) *
+  const double points = combinations * static_cast<double>(bcs.size()) *
                         (static_cast<double>(omegas.size()) * nseeds + static_cast<double>(near.size()) * near_seeds);
   if (points > kMaxPoints)
-    throw InputError(fmt::format("{}: the sweep has {:.0f} points ({} boundaries x ({} omega x {} seeds + {} near omega "
-                                 "x {} seeds)), more than the limit of {:.0f}",
-                                 file.string(), points, bcs.size(), omegas.size(), nseeds, near.size(), near_seeds,
-                                 kMaxPoints));
+    throw InputError(fmt::format("{}: the sweep has {:.0f} points ({:.0f} axes combinations x {} boundaries x ({} omega "
+                                 "x {} seeds + {} near omega x {} seeds)), more than the limit of {:.0f}",
+                                 file.string(), points, combinations, bcs.size(), omegas.size(), nseeds, near.size(),
+                                 near_seeds, kMaxPoints));
   p.points.reserve(static_cast<std::size_t>(points));
   // Near points differ only in duration and seed count: their seeds come from the same hash,
   // so moving a frequency between the lists keeps its trajectories.
-  auto add = [&](const std::string& b, double w, int seeds, double duration) {
+  constexpr std::size_t kMaxName = 240;
+  auto add = [&](const std::vector<AxisValue>& combo, const std::string& b, double w, int seeds, double duration) {
+    std::string prefix;
+    for (const auto& a : combo) prefix += fmt::format("{}-{}_", a.key, a.text);
     for (int k = 0; k < seeds; ++k) {
       Point pt;
       pt.index = p.points.size();
+      pt.axes = combo;
       pt.boundary = b;
       pt.omega = w;
       pt.seed_index = k;
-      pt.seed = point_seed(base_seed, b, w, k);
+      pt.seed = point_seed(base_seed, b, w, k, combo);
       pt.duration = duration;
-      pt.name = fmt::format("{}_w{:.4f}_s{}", b, w, k);
+      pt.name = fmt::format("{}{}_w{:.4f}_s{}", prefix, b, w, k);
+      // a file name has at most 255 bytes on the usual file systems; refuse here, not when
+      // the point's directory cannot be made
+      if (pt.name.size() > kMaxName)
+        throw InputError(fmt::format("{}: point directory '{}' is {} bytes long, more than the limit of {}: give "
+                                     "fewer or shorter sweep.axes values",
+                                     file.string(), pt.name, pt.name.size(), kMaxName));
       p.points.push_back(pt);
     }
   };
-  for (const auto& b : bcs) {
-    for (double w : omegas) add(b, w, nseeds, 0.0);
-    for (double w : near) add(b, w, near_seeds, near_duration);
-  }
+  for (const auto& combo : axis_combinations(axes))
+    for (const auto& b : bcs) {
+      for (double w : omegas) add(combo, b, w, nseeds, 0.0);
+      for (double w : near) add(combo, b, w, near_seeds, near_duration);
+    }
   std::unordered_set<std::string> names;
   names.reserve(p.points.size());
   for (const auto& pt : p.points)
@@ -171,8 +199,15 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   return p;
 }
 
+std::string Point::branch() const {
+  std::string b = boundary;
+  for (const auto& a : axes) b += fmt::format(" {}={}", a.key, a.text);
+  return b;
+}
+
 Scene Plan::scene_of(const Point& pt) const {
   std::vector<std::string> all = sets;
+  for (const auto& a : pt.axes) all.push_back(a.key + "=" + a.literal);
   all.push_back(fmt::format("box.x_boundary=\"{}\"", pt.boundary));
   all.push_back("drive.omega=" + toml_real(pt.omega));
   all.push_back(fmt::format("run.seed={}", pt.seed));

@@ -1,5 +1,5 @@
 #pragma once
-// A sweep: one base granular scene, run at every (boundary, omega, seed) point.
+// A sweep: one base granular scene, run at every (axes, boundary, omega, seed) point.
 //
 //   [sweep]
 //   scene = "../granular/narrow_ebc.toml"   # relative to the sweep file
@@ -9,6 +9,7 @@
 //   seed = 1                                # base seed: point seeds derive from it
 //   duration = 2000.0                       # run.duration of each point (0: the scene's)
 //   set = ["observe.column_dt=0.1"]         # extra settings for every point
+//   axes = ["drive.amplitude = [0.1, 0.2]"] # further axes: any scalar scene key, with its values
 //   out = "sweeps/narrow_ebc"               # output directory (relative to the working dir)
 //   workers = 0                             # 0: every core
 //   [sweep.near]                            # optional: points near the threshold
@@ -17,12 +18,22 @@
 //   seeds = 2                               # their seeds per (boundary, omega) (0: sweep.seeds)
 //   [analysis]  min_occupancy, blocks, fit_hi, fit_lo, fast_ratio, noise_sigmas, hist_bins (as `granular analyze`)
 //
-// Point seeds: run.seed = SplitMix64 hash of (seed, boundary, omega, seed index), so a
+// Point seeds: run.seed = SplitMix64 hash of (seed, boundary, axes, omega, seed index), so a
 // point's trajectory does not depend on the order, the number of workers or of MPI ranks.
+// A sweep without axes hashes as before axes existed, so its finished points stay finished.
+//
+// Axes. Every point is one combination of the axes' values (their product, in the order
+// given) with a boundary, an omega and a seed. The sweep's own keys are not axes: drive.omega
+// (sweep.omega), box.x_boundary (sweep.boundaries), run.seed (sweep.seed, sweep.seeds) and
+// run.duration (sweep.duration). A key in sweep.set cannot be an axis too. The points of one
+// axes combination and boundary form a branch: the transition (omega_c, delta omega) is found
+// per branch, and eps of a point is taken from its branch's omega_c (summary.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/scene.hpp"
 #include "granular/analysis/run_analysis.hpp"
@@ -31,14 +42,26 @@ namespace lf::granular::sweep {
 
 const SceneSchema& sweep_schema();
 
+// One value of one axis: the key, its TOML literal (exact: what the point's scene is given),
+// its short text (directory names, branch labels) and its JSON value (the summary's column).
+struct AxisValue {
+  std::string key;
+  std::string literal;
+  std::string text;
+  nlohmann::json value;
+};
+
 struct Point {
   std::size_t index = 0;
+  std::vector<AxisValue> axes;  // one per axis of the plan, in the plan's order
   std::string boundary;
   double omega = 0;
   int seed_index = 0;
   std::uint64_t seed = 0;
   double duration = 0;  // run.duration of this point (0: the plan's)
-  std::string name;  // directory of the point: "<boundary>_w<omega>_s<seed index>"
+  std::string name;  // directory of the point: "[<key>-<value>_...]<boundary>_w<omega>_s<seed index>"
+  // The transition's group: the boundary, then each axis as key=value ("ebc drive.amplitude=0.2").
+  std::string branch() const;
 };
 
 struct Plan {
@@ -46,12 +69,13 @@ struct Plan {
   std::filesystem::path base_scene_file;
   std::string base_scene_text;  // the base scene file's text
   std::vector<Point> points;
+  std::vector<std::string> axis_keys;  // sweep.axes's keys, in order
   std::vector<std::string> sets;  // every point's extra settings (before its own)
   double duration = 0;            // 0: the base scene's run.duration
   std::filesystem::path out_dir;
   int workers = 0;
   analysis::AnalysisOptions analysis;
-  double amplitude = 0.1;  // drive.amplitude of the base scene (for omega_c)
+  double amplitude = 0.1;  // drive.amplitude of the base scene (for omega_c; an axis gives each branch its own)
 
   // The resolved scene of a point (base + sets + boundary, omega, seed, duration).
   Scene scene_of(const Point& p) const;
@@ -61,6 +85,8 @@ struct Plan {
 // Throws InputError naming the file and key.
 Plan load_plan(const std::filesystem::path& sweep_file, const std::vector<std::string>& sets = {});
 
-std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index);
+// `axes`: the point's axis values (none: the hash of a sweep without axes).
+std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index,
+                         const std::vector<AxisValue>& axes = {});
 
 }  // namespace lf::granular::sweep

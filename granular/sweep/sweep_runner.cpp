@@ -106,7 +106,7 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
       }
       if (resumed) *resumed = true;
     } else {
-      spdlog::info("sweep: {} starts (omega = {}, {}, seed {})", pt.name, pt.omega, pt.boundary, pt.seed);
+      spdlog::info("sweep: {} starts (omega = {}, {}, seed {})", pt.name, pt.omega, pt.branch(), pt.seed);
       res = run_scene(scene, ro);
     }
     wall += res.summary.value("wall_seconds", 0.0);
@@ -129,6 +129,11 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
               {"t_end", a.summary["t"]},
               {"wall_seconds", wall},
               {"events", total_events(run)}});
+  // the point's axis values (summary.hpp: one column each) and its branch
+  nlohmann::json axes = nlohmann::json::object();
+  for (const auto& v : pt.axes) axes[v.key] = v.value;
+  row["axes"] = axes;
+  row["branch"] = pt.branch();
   write_json_atomic(result, row);
   return row;
 }

@@ -3,7 +3,8 @@
 # documented columns and one row per point; a second start skips every finished point;
 # a sweep stopped early (shorter duration) and extended from its checkpoints gives the
 # same summary as one run straight through (bit-identical trajectories and observables);
-# --summary-only summarises the finished points of a larger plan and runs none.
+# --summary-only summarises the finished points of a larger plan and runs none; an axis
+# (sweep.axes) over drive.amplitude runs each point with its value, one branch per value.
 set -eu
 bin=$1
 src=$2
@@ -47,11 +48,28 @@ cp -r "$d/full" "$d/more"
 # stopped at t = 6, then extended to the sweep's 15
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/part" --set sweep.duration=6.0 --json >/dev/null 2>&1
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/part" --json >"$d/ext.json" 2>/dev/null
+# an axis over drive.amplitude: twice the points, each run with its own A, one branch each
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/axes" --set 'sweep.axes=["drive.amplitude = [0.1, 0.2]"]' \
+  --json >"$d/axes.json" 2>/dev/null
 /usr/bin/python3 - "$d" <<'PY'
 import json, sys, csv
 d = sys.argv[1]
+# sweep.axes: the amplitude each point's run recorded (its analysis reads the run's stored
+# scene) is its axis value, the summary carries the axis as a column, and each branch's
+# transition line has its own A
+ax = list(csv.DictReader([l for l in open(f"{d}/axes/summary.csv") if not l.startswith("#")]))
+assert len(ax) == 4, ax
+for r in ax:
+    res = json.load(open(f"{d}/axes/drive.amplitude-{r['drive.amplitude']}_ebc_w{float(r['omega']):.4f}_s0/result.json"))
+    assert res["amplitude"] == float(r["drive.amplitude"]) == float(r["amplitude"]), (res["amplitude"], r)
+    assert r["branch"] == f"ebc drive.amplitude={r['drive.amplitude']}", r["branch"]
+    assert abs(float(r["C_star"]) - float(r["C_mean"]) / (float(r["amplitude"]) * float(r["omega"]))) < 1e-8
+assert sorted(r["drive.amplitude"] for r in ax) == ["0.1", "0.1", "0.2", "0.2"]
+tr = list(csv.DictReader(open(f"{d}/axes/transition.csv")))
+assert sorted((t["branch"], t["A"]) for t in tr if t["reading"] == "field") == [
+    ("ebc drive.amplitude=0.1", "0.1"), ("ebc drive.amplitude=0.2", "0.2")], tr
 # the registry's columns (common/summary_columns.cpp), the paper's quantities among them
-cols = ("omega,eps,boundary,seed,seed_index,amplitude,C_mean,C_err,C_star,C_star_err,C_t_mean,C_t_err,C_t_star,"
+cols = ("omega,eps,boundary,branch,seed,seed_index,amplitude,C_mean,C_err,C_star,C_star_err,C_t_mean,C_t_err,C_t_star,"
         "C_t_star_err,tau_v,tau_v_err,tau_v_resolved,k_c,k_c_err,S_m,S_m_err,A_c_mean,A_c_err,A_c_std,A_c_tau,"
         "A_col_mean,A_flux_mean,A_height_mean,A_lx_mean,A_w_mean,A_w_err,lfo_frequency,t,wall_seconds,events").split(",")
 lines = [l for l in open(f"{d}/full/summary.csv") if not l.startswith("#")]

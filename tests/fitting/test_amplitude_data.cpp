@@ -136,3 +136,52 @@ TEST(DataTable, Hdf5SweepSummaryByColumnName) {
   EXPECT_DOUBLE_EQ(amplitude_data(t, s).x[1], 32.0);
   fs::remove_all(path.parent_path());
 }
+
+// A sweep with axes has several branches per boundary (sweep_plan.hpp). Rows of two branches
+// at the same omega would be averaged as seeds of one point: they are refused, naming the
+// branches, and --branch keeps one.
+TEST(AmplitudeData, RowsOfSeveralBranchesAreRefusedAndBranchSelectsOne) {
+  const std::string csv =
+      "omega,eps,boundary,branch,seed_index,A_c_mean,A_c_err\n"
+      "34,0.01,ebc,ebc drive.amplitude=0.1,0,0.010,0.001\n"
+      "34,0.05,ebc,ebc drive.amplitude=0.2,0,0.050,0.001\n"
+      "35,0.04,ebc,ebc drive.amplitude=0.1,0,0.020,0.001\n"
+      "35,0.08,ebc,ebc drive.amplitude=0.2,0,0.070,0.001\n";
+  std::string m = message_of(csv);
+  EXPECT_NE(m.find("2 branches ('ebc drive.amplitude=0.1', 'ebc drive.amplitude=0.2')"), std::string::npos) << m;
+  DataSelection s;
+  s.boundary = "ebc";  // one boundary is still two branches
+  m = message_of(csv, s);
+  EXPECT_NE(m.find("--branch"), std::string::npos) << m;
+  s.branch = "ebc drive.amplitude=0.2";
+  const auto d = amplitude_data(DataTable::from_csv_text(csv, "t.csv"), s);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.A[0], 0.050);
+  EXPECT_DOUBLE_EQ(d.A[1], 0.070);
+  s.branch = "ebc drive.amplitude=0.3";
+  m = message_of(csv, s);
+  EXPECT_NE(m.find("no row has branch = 'ebc drive.amplitude=0.3'"), std::string::npos) << m;
+}
+
+// A branch whose omega_c was not found has eps = NaN in every row. Merging its seeds used
+// to loop without end (NaN == NaN is false) and fill the memory (found by `compare` on a
+// two-branch sweep summary, 24 GB before the kernel killed it); now the NaN is named.
+TEST(AmplitudeData, NanAbscissaeInASweepSummaryAreNamedNotLoopedOn) {
+  const std::string csv =
+      "omega,eps,seed_index,A_c_mean,A_c_err\n"
+      "30,nan,0,0.010,0.001\n"
+      "30,nan,1,0.011,0.001\n"
+      "40,nan,0,0.020,0.001\n";
+  const std::string m = message_of(csv);
+  EXPECT_NE(m.find("eps = nan is not finite"), std::string::npos) << m;
+  // NaN among finite rows: the finite ones still merge by seed
+  AmplitudeData d;
+  d.x = {0.1, std::nan(""), 0.1, -0.2};
+  d.A = {1.0, 5.0, 3.0, 2.0};
+  const auto merged = merge_seeds(d);
+  ASSERT_EQ(merged.size(), 3u);
+  EXPECT_EQ(merged.x[0], -0.2);
+  EXPECT_EQ(merged.x[1], 0.1);
+  EXPECT_EQ(merged.A[1], 2.0);
+  EXPECT_TRUE(std::isnan(merged.x[2]));
+}

@@ -120,7 +120,8 @@ TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
   std::ifstream f(dir / "transition.csv");
   std::string header;
   std::getline(f, header);
-  EXPECT_EQ(header, "boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi,"
+  EXPECT_EQ(header, "branch,boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,"
+                    "band_hi,"
                     "omega_half,omega_half_err,width,width_err");
   std::filesystem::remove_all(dir);
 }
