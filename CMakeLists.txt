@@ -81,7 +81,8 @@ lf_library(lf_sh continuum/sh lf_common lf_stationary PkgConfig::FFTW3
   SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial Eigen3::Eigen)
 lf_library(lf_langevin continuum/langevin lf_common lf_stationary Eigen3::Eigen)
 lf_library(lf_granular granular lf_common PkgConfig::FFTW3 GSL::gsl Eigen3::Eigen)
-lf_library(lf_fitting fitting lf_common lf_stationary GSL::gsl Eigen3::Eigen)
+# The report (fitting/report) reads each producer's files through that producer's reader.
+lf_library(lf_fitting fitting lf_common lf_stationary lf_granular lf_langevin lf_sh GSL::gsl Eigen3::Eigen)
 
 # The one program.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)

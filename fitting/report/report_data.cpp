@@ -15,13 +15,16 @@
 #include "common/block_average.hpp"
 #include "common/h5.hpp"
 #include "common/histogram.hpp"
-#include "continuum/stationary/stationary.hpp"
 #include "common/summary_columns.hpp"
+#include "continuum/langevin/run_file.hpp"
+#include "continuum/sh/run_file.hpp"
+#include "continuum/stationary/stationary.hpp"
 #include "fitting/data_table.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/power_law.hpp"
 #include "fitting/report/ps_compare.hpp"
 #include "fitting/samples.hpp"
+#include "granular/analysis/analysis_file.hpp"
 
 namespace lf::fitting::report {
 
@@ -52,28 +55,6 @@ json ps_curve(const std::string& label, stationary::Model m, double eps, double 
   std::vector<double> r, p;
   P.table(400, r, p);
   return {{"label", label}, {"r", r}, {"p", p}};
-}
-
-std::optional<double> try_attr(const H5Reader& h, const std::vector<std::string>& names) {
-  for (const auto& n : names) {
-    try {
-      return h.attr_real("/", n);
-    } catch (const std::exception&) {
-    }
-    try {
-      if (h.exists(n) && h.shape(n).empty()) return h.real(n).at(0);
-    } catch (const std::exception&) {
-    }
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> try_attr_string(const H5Reader& h, const std::string& name) {
-  try {
-    return h.attr_string("/", name);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 struct Group {
@@ -263,26 +244,14 @@ void gather_sweeps(const Scene& sc, json& out) {
 
 void gather_structure(const Scene& sc, json& out) {
   json curves = json::array();
-  static const std::vector<std::pair<std::string, std::string>> names = {
-      {"k_fine", "S_fine"}, {"k", "S_k"}, {"k", "S"}, {"structure/k", "structure/S_k"}, {"structure/k", "structure/S"}};
   for (const auto& file : sc.string_list("inputs.structure")) {
     try {
-      H5Reader h(file);
-      bool found = false;
-      for (const auto& [kn, sn] : names) {
-        if (!h.exists(kn) || !h.exists(sn)) continue;
-        // a run's analysis file is named by its run (the sweep point's directory)
-        std::string label = stem(file);
-        if (label.rfind("RUN", 0) == 0) label = std::filesystem::path(file).parent_path().filename().string();
-        if (auto w = try_attr(h, {"omega"})) label += fmt::format(" (omega = {:.4g})", *w);
-        json c{{"label", label}, {"k", h.real(kn)}, {"S", h.real(sn)}};
-        if (auto e = try_attr(h, {"eps"})) c["label"] = fmt::format("{} (eps = {:.3g})", label, *e);
-        curves.push_back(c);
-        found = true;
-        break;
-      }
-      if (!found)
-        out["missing"]["structure"].push_back(file + ": no datasets k and S_k (or S)");
+      const auto a = granular::analysis::read_analysis_file(file);
+      // a run's analysis file is named by its run (the sweep point's directory)
+      std::string label = stem(file);
+      if (label.rfind("RUN", 0) == 0) label = std::filesystem::path(file).parent_path().filename().string();
+      label += fmt::format(" (omega = {:.4g})", a.omega);
+      curves.push_back({{"label", label}, {"k", a.k_fine}, {"S", a.S_fine}});
     } catch (const std::exception& e) {
       out["missing"]["structure"].push_back(fmt::format("{}: {}", file, e.what()));
     }
@@ -292,67 +261,56 @@ void gather_structure(const Scene& sc, json& out) {
   out["structure"] = curves;
 }
 
-// A continuum output: its |a| histogram, its exact P_s (from the eps and D it records, or
-// the exact density it stores beside the histogram), its cost.
-//   Langevin (continuum amplitude): hist_edges, hist_density, exact_density on bin centres
-//     r; attrs model, eps, D, wall_seconds, steps_per_second.
-//   Swift-Hohenberg (continuum sh): r (bin centres), a_abs_pdf, ps_cubic on r; attrs
-//     eta_amplitude, wall_seconds, steps.
+// A continuum output, read by its producer's reader (continuum/langevin/run_file.hpp,
+// continuum/sh/run_file.hpp): its |a| histogram, the exact P_s at the eps and D it ran with,
+// its cost; for Swift-Hohenberg also the maximum-likelihood (eps, D) of its a(t).
 void gather_continuum(const std::string& file, const std::string& source, json& out) {
-  const std::string kind =
-      source == "sh" ? "stochastic Swift-Hohenberg (pseudo-spectral)" : "Langevin amplitude equation";
-  const std::string label = fmt::format("{} ({})", source == "sh" ? "Swift-Hohenberg" : "Langevin", stem(file));
+  const bool sh = source == "sh";
+  const std::string kind = sh ? "stochastic Swift-Hohenberg (pseudo-spectral)" : "Langevin amplitude equation";
+  const std::string label = fmt::format("{} ({})", sh ? "Swift-Hohenberg" : "Langevin", stem(file));
   try {
-    H5Reader h(file);
-    std::vector<double> edges, dens;
-    if (h.exists("hist_edges") && h.exists("hist_density")) {
-      edges = h.real("hist_edges");
-      dens = h.real("hist_density");
-    } else if (h.exists("r") && (h.exists("a_abs_pdf") || h.exists("hist_density"))) {
-      // Bin centres only: uniform bins, edges halfway between centres.
-      const auto c = h.real("r");
-      dens = h.real(h.exists("a_abs_pdf") ? "a_abs_pdf" : "hist_density");
-      if (c.size() >= 2) {
-        const double dr = c[1] - c[0];
-        for (double x : c) edges.push_back(x - 0.5 * dr);
-        edges.push_back(c.back() + 0.5 * dr);
+    std::vector<double> edges, density, a_abs;
+    std::string model;
+    double eps = 0, D = 0, wall = 0, work = 0;
+    if (sh) {
+      const auto f = lf::sh::read_run_file(file);
+      edges = f.edges;
+      density = f.density;
+      model = "cubic";  // the single-mode amplitude equation of SH (docs/swift-hohenberg.md)
+      eps = f.eps;
+      D = f.eta;
+      wall = f.wall_seconds;
+      work = static_cast<double>(f.steps);
+      // |a(t)| after dropping the first 10% of the series as burn-in
+      for (std::size_t i = f.a_re.size() / 10; i < f.a_re.size(); ++i) a_abs.push_back(std::hypot(f.a_re[i], f.a_im[i]));
+    } else {
+      const auto f = langevin::read_run_file(file);
+      edges = f.edges;
+      density = f.density;
+      model = f.model;
+      eps = f.eps;
+      D = f.D;
+      wall = f.wall_seconds;
+      work = f.realisation_steps;
+    }
+    json hist{{"label", label}, {"source", source}, {"file", file}, {"edges", edges}, {"density", density}};
+    const bool known = (model == "cubic" || model == "quintic") && D > 0;
+    if (known) hist.update({{"model", model}, {"eps", eps}, {"D", D}});
+    out["ps"]["histograms"].push_back(hist);
+    if (known) {
+      const auto m = stationary::model_from_name(model);
+      try {
+        out["ps"]["curves"].push_back(ps_curve(fmt::format("exact P_s, {} ({}): eps = {:.3g}, {} = {:.3g}", model,
+                                                           stem(file), eps, noise_name(m), D),
+                                               m, eps, D));
+      } catch (const std::exception& e) {
+        out["missing"]["ps"].push_back(fmt::format("{}: exact P_s at eps = {}, D = {}: {}", file, eps, D, e.what()));
       }
     }
-    if (edges.empty() || edges.size() != dens.size() + 1) {
-      out["missing"]["ps"].push_back(
-          file + (edges.empty() ? ": no |a| histogram (hist_edges and hist_density, or r and a_abs_pdf)"
-                                : ": histogram edges and densities do not match"));
-    }
-    const auto eps = try_attr(h, {"eps"});
-    const auto model = try_attr_string(h, "model").value_or(source == "sh" ? "cubic" : "");
-    const auto D = try_attr(h, {"D", model == "quintic" ? "sigma" : "eta", "eta_amplitude"});
-    if (!edges.empty() && edges.size() == dens.size() + 1) {
-      json hist{{"label", label}, {"source", source}, {"file", file}, {"edges", edges}, {"density", dens}};
-      if (eps && D && !model.empty()) hist.update({{"model", model}, {"eps", *eps}, {"D", *D}});
-      out["ps"]["histograms"].push_back(hist);
-    }
-    if (eps && D && (model == "cubic" || model == "quintic") && *D > 0) {
-      const auto m = stationary::model_from_name(model);
-      out["ps"]["curves"].push_back(ps_curve(
-          fmt::format("exact P_s, {} ({}): eps = {:.3g}, {} = {:.3g}", model, stem(file), *eps,
-                      noise_name(m), *D),
-          m, *eps, *D));
-    } else {
-      for (const char* ex : {"exact_density", "ps_cubic"})
-        if (h.exists("r") && h.exists(ex)) {
-          out["ps"]["curves"].push_back({{"label", fmt::format("exact P_s as {} records it", stem(file))},
-                                         {"r", h.real("r")}, {"p", h.real(ex)}});
-          break;
-        }
-    }
-    // A complex series a(t) (the SH solver's a_re, a_im): its maximum-likelihood (eps, D),
-    // after dropping the first 10% of the series as burn-in.
-    if (h.exists("a_re") && h.exists("a_im")) {
-      const auto all = load_samples({file, "a_re,a_im"});
-      const std::vector<double> r(all.begin() + static_cast<std::ptrdiff_t>(all.size() / 10), all.end());
+    if (!a_abs.empty()) {
       try {
         const auto models = models_from_option(out["fit_model"].get<std::string>());
-        const auto fits = fit_sample_models(r, models, file);
+        const auto fits = fit_sample_models(a_abs, models, file);
         out["ps"]["mle"].push_back({{"input", file + ":a_re,a_im (last 90%)"}, {"result", to_json(fits)}});
         for (const auto& f : fits.fits)
           if (fits.preferred.empty() || fits.preferred == stationary::name(f.model))
@@ -364,20 +322,11 @@ void gather_continuum(const std::string& file, const std::string& source, json& 
         out["missing"]["ps"].push_back(fmt::format("{}: maximum-likelihood fit of a(t): {}", file, e.what()));
       }
     }
-    const auto wall = try_attr(h, {"wall_seconds"});
-    auto steps = try_attr(h, {"steps"});
-    std::string unit = "steps";
-    if (!steps && wall) {
-      if (const auto rate = try_attr(h, {"steps_per_second"})) {
-        steps = *rate * *wall;
-        unit = "realisation-steps";
-      }
-    }
     out["costs"].push_back({{"input", file},
                             {"kind", kind},
-                            {"wall_seconds", wall ? json(*wall) : json(nullptr)},
-                            {"work", steps ? json(*steps) : json(nullptr)},
-                            {"work_unit", unit}});
+                            {"wall_seconds", wall},
+                            {"work", work},
+                            {"work_unit", sh ? "steps" : "realisation-steps"}});
   } catch (const std::exception& e) {
     out["missing"]["ps"].push_back(fmt::format("{}: {}", file, e.what()));
   }
@@ -426,12 +375,13 @@ void gather_ps(const Scene& sc, json& out) {
       json mle{{"input", spec}, {"result", to_json(fits)}};
       // The P_s families are closed under r = lambda a (quintic: eps' = eps lambda^4, cubic:
       // eps' = eps lambda^2): the MLE's eps' against the point's own eps gives lambda.
+      // a granular analysis file knows the point's omega and boundary; other sample files do not
       std::optional<double> omega;
       std::string boundary;
       try {
-        H5Reader f(parsed.file);
-        omega = try_attr(f, {"omega"});
-        boundary = try_attr_string(f, "boundary").value_or("");
+        const auto f = granular::analysis::read_analysis_file(parsed.file);
+        omega = f.omega;
+        boundary = f.boundary;
       } catch (const InputError&) {
       }
       const double omega_c = omega_c_for(boundary);

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # leidenfrost compare: from inputs made here (a synthetic sweep summary with a pitchfork-like
 # <C>(omega), tau_v ~ |eps|^-0.6 / omega and <A_c> from the exact quintic mode with known
-# sigma and omega_c; a Langevin-style HDF5 with hist_edges/hist_density of the exact P_s;
-# a Swift-Hohenberg-style file with bin centres only; S(k) curves; samples of |a|), the
-# report is one self-contained page with every figure, the fits recover the truth, absent
-# inputs are named on the page, and a Python without matplotlib is a clear error.
+# sigma and omega_c; samples of |a| from the exact quintic P_s) and from the producers'
+# own runs (a `continuum amplitude` ensemble, a `continuum sh` run, and a tiny particle
+# sweep's analysis files at omega = 35 for S(k) and A_c(t)), the report is one
+# self-contained page with every figure, the fits recover the truth, each continuum file's
+# exact P_s is at the eps and D its run recorded, each particle point's eps refers to its own
+# boundary's omega_c, absent inputs are named on the page, and a Python without matplotlib
+# is a clear error.
 set -euo pipefail
 LF="$1"; SRC="$2"
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -43,26 +46,30 @@ r = np.linspace(0, 1.0, 100001)
 p = ps(0.02, 1e-3, 2, r); c = np.cumsum(p); c /= c[-1]
 edges = np.linspace(0, 0.6, 61)
 dens = np.diff(np.interp(edges, r, c)) / np.diff(edges)
-with h5py.File(f"{T}/amplitude.h5", "w") as h:
-    h["hist_edges"] = edges; h["hist_density"] = dens
-    h.attrs["model"] = "quintic"; h.attrs["eps"] = 0.02; h.attrs["D"] = 1e-3
-    h.attrs["wall_seconds"] = 3.5; h.attrs["steps_per_second"] = 5e7
-pc = ps(0.02, 1e-3, 1, r); cc = np.cumsum(pc); cc /= cc[-1]
-centres = 0.5 * (edges[1:] + edges[:-1])
-with h5py.File(f"{T}/sh.h5", "w") as h:
-    h["r"] = centres; h["a_abs_pdf"] = np.diff(np.interp(edges, r, cc)) / np.diff(edges)
-    h.attrs["wall_seconds"] = 9.0; h.attrs["steps"] = 20000
-    ra = np.interp(rng.random(3000), cc, r); ph = rng.uniform(-np.pi, np.pi, ra.size)
-    h["a_re"] = ra * np.cos(ph); h["a_im"] = ra * np.sin(ph)          # a(t), exact cubic samples
-with h5py.File(f"{T}/run_analysis.h5", "w") as h:
-    k = np.linspace(0.005, 0.2, 60)
-    h["k"] = k; h["S_k"] = 1 + 4 * np.exp(-((k - 0.02) / 0.005) ** 2); h.attrs["eps"] = -0.02
 np.savetxt(f"{T}/samples.csv", np.interp(rng.random(3000), c, r), header="A_c", comments="")
-# point files of one omega from each boundary: each eps must refer to its own sweep's omega_c
+PYEOF
+# the producers' own outputs
+"$LF" continuum amplitude "$SRC/configs/continuum/amplitude.toml" --set run.realisations=2000 --set run.time=100 \
+  --out "$T/amplitude.h5" >/dev/null 2>&1 || fail "continuum amplitude exited $?"
+"$LF" continuum sh "$SRC/configs/continuum/sh.toml" --set run.time=300 --set run.burn_in=50 \
+  --set fft.planner=estimate --out "$T/sh.h5" >/dev/null 2>&1 || fail "continuum sh exited $?"
+# one point of each boundary at omega = 35: each eps must refer to its own sweep's omega_c
+"$LF" granular sweep "$SRC/configs/sweeps/tiny.toml" --out "$T/points" --set 'sweep.omega=[35.0]' \
+  --set 'sweep.boundaries=["ebc", "pbc"]' >/dev/null 2>&1 || fail "granular sweep exited $?"
+P="$T/points"
+# their A_c(t) (a few hundred correlated samples of a 15-unit run) replaced by exact quintic
+# samples, so that every fit converges: what is checked is where each point's eps comes from
+$PY - "$T" <<'PYEOF'
+import sys, numpy as np, h5py
+T = sys.argv[1]
+rng = np.random.default_rng(7)
+r = np.linspace(0, 1.0, 100001)
+lp = np.log(np.maximum(r, 1e-300)) + (2 / 1e-3) * (0.02 * r**2 / 2 - r**6 / 6)
+c = np.cumsum(np.exp(lp - lp.max())); c /= c[-1]
 for b in ("ebc", "pbc"):
-    with h5py.File(f"{T}/point_{b}.h5", "w") as h:
+    with h5py.File(f"{T}/points/{b}_w35.0000_s0/RUN.analysis.h5", "r+") as h:
+        del h["A_c"]
         h["A_c"] = np.interp(rng.random(3000), c, r)
-        h.attrs["omega"] = 35.0; h.attrs["boundary"] = b
 PYEOF
 
 cat > "$T/report.toml" <<EOF2
@@ -70,8 +77,8 @@ cat > "$T/report.toml" <<EOF2
 title = "test report"
 [inputs]
 sweeps = ["$T/summary.csv"]
-structure = ["$T/run_analysis.h5"]
-particle_samples = ["$T/samples.csv", "$T/point_ebc.h5:A_c", "$T/point_pbc.h5:A_c"]
+structure = ["$P/ebc_w35.0000_s0/RUN.analysis.h5"]
+particle_samples = ["$T/samples.csv", "$P/ebc_w35.0000_s0/RUN.analysis.h5:A_c", "$P/pbc_w35.0000_s0/RUN.analysis.h5:A_c"]
 amplitude = ["$T/amplitude.h5"]
 sh = ["$T/sh.h5", "$T/absent_sh.h5"]
 [fit]
@@ -88,9 +95,10 @@ done
 # self-contained: nothing fetched from elsewhere
 ! grep -Eiq '(src|href)="(https?:|//|file:)|<link|<script' "$H" || fail "external reference in the page"
 grep -q "absent_sh.h5" "$H" || fail "the missing SH file is not named on the page"
-$PY - "$T/out/report_data.json" <<'PYEOF' || fail "report data"
-import json, sys
+$PY - "$T/out/report_data.json" "$T" <<'PYEOF' || fail "report data"
+import json, sys, h5py
 d = json.load(open(sys.argv[1]))
+T = sys.argv[2]
 fits = {f["label"]: f for f in d["amplitude_fits"]}
 assert len(fits) == 4, fits.keys()        # per boundary: the paper's convention and a free scale
 for lab, f in fits.items():
@@ -105,14 +113,21 @@ for t in d["tau_fits"]:
     assert abs(t["xi"] - 0.6) < max(3 * t["xi_err"], 0.03), t
 wcs = {s["label"][-4:-1]: s["omega_c"] for s in d["sweeps"]}
 assert abs(wcs["ebc"] - 33.4) < 1e-9 and abs(wcs["pbc"] - 33.9) < 1e-9, wcs
-pts = {m["input"]: m for m in d["ps"]["mle"] if "point_" in m["input"]}
+pts = {m["input"]: m for m in d["ps"]["mle"] if "RUN.analysis.h5" in m["input"]}
 for b, w in (("ebc", 33.4), ("pbc", 33.9)):
-    m = [v for k, v in pts.items() if f"point_{b}" in k][0]
+    m = [v for k, v in pts.items() if f"/{b}_w35.0000_s0/" in k][0]
     assert abs(m["eps_point"] - (35.0 - w) / w) < 1e-9, (b, m.get("eps_point"))
-sh = [m for m in d["ps"]["mle"] if "a_re,a_im" in m["input"]][0]["result"]
-assert sh["preferred"] == "cubic", sh
-c = sh["cubic"]
-assert abs(c["eps"] - 0.02) < 3 * c["eps_err"] and abs(c["eta"] - 1e-3) < 3 * c["eta_err"], c
+# the SH run's a(t) is fitted, and each continuum histogram carries the eps and D its run
+# recorded: the Langevin scene's (quintic, 0.02, 1e-3); SH's model.eps and its
+# eta_amplitude = 3 eta' / (2 L) of the stored scene (eta' = 1e-3, L = 8 pi)
+assert [m for m in d["ps"]["mle"] if m["input"] == f"{T}/sh.h5:a_re,a_im (last 90%)"], d["ps"]["mle"]
+hist = {h["source"]: h for h in d["ps"]["histograms"] if h["source"] != "particles"}
+assert (hist["langevin"]["model"], hist["langevin"]["eps"], hist["langevin"]["D"]) == ("quintic", 0.02, 1e-3), hist["langevin"]
+import math
+assert hist["sh"]["model"] == "cubic" and hist["sh"]["eps"] == 0.1, hist["sh"]
+assert abs(hist["sh"]["D"] - 3e-3 / (2 * 8 * math.pi)) < 1e-12, hist["sh"]
+with h5py.File(f"{T}/sh.h5", "r") as f:
+    assert list(hist["sh"]["edges"]) == list(f["hist_edges"][...]) and list(hist["sh"]["density"]) == list(f["a_abs_pdf"][...])
 mle = d["ps"]["mle"][0]["result"]["quintic"]
 assert abs(mle["eps"] - 0.02) < 3 * mle["eps_err"] and abs(mle["sigma"] - 1e-3) < 3 * mle["sigma_err"], mle
 srcs = sorted(h["source"] for h in d["ps"]["histograms"])
@@ -120,6 +135,9 @@ assert srcs == ["langevin", "particles", "particles", "particles", "sh"], srcs
 kinds = [c["kind"] for c in d["costs"]]
 assert len(kinds) == 3, kinds                                    # the absent SH file has no cost row
 assert d["costs"][0]["wall_seconds"] == 12.5 * 34 and d["costs"][0]["work"] == 34e6, d["costs"][0]
+with h5py.File(f"{T}/sh.h5", "r") as f:
+    sh_cost = [c for c in d["costs"] if c["input"] == f"{T}/sh.h5"][0]
+    assert sh_cost["wall_seconds"] == f.attrs["wall_seconds"] and sh_cost["work"] == f.attrs["steps"], sh_cost
 PYEOF
 
 # No inputs: every section says so; the demo path works.

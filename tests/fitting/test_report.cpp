@@ -9,6 +9,8 @@
 
 #include "common/error.hpp"
 #include "common/h5.hpp"
+#include "continuum/langevin/run.hpp"
+#include "continuum/langevin/scene_schema.hpp"
 #include "continuum/stationary/stationary.hpp"
 #include "fitting/power_law.hpp"
 #include "fitting/report/html.hpp"
@@ -63,23 +65,12 @@ Inputs write_inputs() {
         << 0.02 * a << ",2,1000\n";
     }
   }
+  // the Langevin producer's own output (continuum/langevin/run.hpp), read by its reader
   in.amp = in.dir / "amplitude.h5";
-  {
-    const stationary::Distribution P(stationary::Model::Cubic, 0.02, 1e-3);
-    std::vector<double> edges, dens;
-    for (int i = 0; i <= 40; ++i) edges.push_back(0.5 * i / 40);
-    for (int i = 0; i < 40; ++i) dens.push_back((P.cdf(edges[i + 1]) - P.cdf(edges[i])) / (edges[1] - edges[0]));
-    H5Writer w(in.amp);
-    w.dimension("edge", edges.size());
-    w.dimension("bin", dens.size());
-    w.dataset("hist_edges", edges, {"edge"}, "1", "edges");
-    w.dataset("hist_density", dens, {"bin"}, "1", "density");
-    w.attr("/", "model", std::string("cubic"));
-    w.attr("/", "eps", 0.02);
-    w.attr("/", "D", 1e-3);
-    w.attr("/", "wall_seconds", 1.5);
-    w.commit();
-  }
+  const Scene amp = Scene::defaults(langevin::scene_schema(),
+                                    {"model.name=\"cubic\"", "model.eps=0.02", "model.D=1e-3", "run.dt=0.5",
+                                     "run.time=50.0", "run.sample_dt=0.5", "run.realisations=200", "output.bins=40"});
+  langevin::run_scene(amp, in.amp, true);
   return in;
 }
 
@@ -105,7 +96,13 @@ TEST(Report, GathersFitsHistogramsCostsAndMissing) {
   EXPECT_NEAR(qs["sigma"].get<double>(), 8e-4, 1e-8);
   EXPECT_NEAR(d["sweeps"][0]["omega_c"].get<double>(), 33.4, 1e-9);
   ASSERT_EQ(d["ps"]["histograms"].size(), 1u);
-  EXPECT_EQ(d["ps"]["histograms"][0]["source"], "langevin");
+  const auto& h = d["ps"]["histograms"][0];
+  EXPECT_EQ(h["source"], "langevin");
+  // the P_s drawn is the one of the run's own scene
+  EXPECT_EQ(h["model"], "cubic");
+  EXPECT_EQ(h["eps"].get<double>(), 0.02);
+  EXPECT_EQ(h["D"].get<double>(), 1e-3);
+  EXPECT_EQ(h["edges"].size(), 41u);
   // The exact curve the file's eps and D fix integrates to 1 (trapezoid over the table).
   const auto& c = d["ps"]["curves"][0];
   const auto r = c["r"].get<std::vector<double>>(), p = c["p"].get<std::vector<double>>();
@@ -115,6 +112,9 @@ TEST(Report, GathersFitsHistogramsCostsAndMissing) {
   ASSERT_EQ(d["costs"].size(), 2u);
   EXPECT_DOUBLE_EQ(d["costs"][0]["wall_seconds"].get<double>(), 34.0);
   EXPECT_DOUBLE_EQ(d["costs"][0]["work"].get<double>(), 17000.0);
+  // the ensemble's work: 200 realisations x 100 steps of dt = 0.5 (over time 50)
+  EXPECT_EQ(d["costs"][1]["work_unit"], "realisation-steps");
+  EXPECT_EQ(d["costs"][1]["work"].get<double>(), 200.0 * 100.0);
   EXPECT_TRUE(d["missing"].contains("structure"));  // no S(k) input: said, not skipped
   EXPECT_TRUE(d["missing"].contains("ps"));         // no SH, no particle samples
   fs::remove_all(in.dir);
