@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "granular/observers/h5_vectors.hpp"
@@ -62,8 +64,8 @@ void FieldsObserver::on_start(const RunInfo& info, const Sample& /*s*/) {
                             ? 2.0 * std::numbers::pi / info.drive.omega
                             : 1.0;
   window_len_ = cfg_.window_periods * period;
-  for (auto* v : {&cnt_, &svx_, &svy_, &svz_, &sv2_, &bcnt_, &bsvz_}) v->assign(grid_.size(), 0.0);
-  for (auto* v : {&wcnt_, &wsvx_, &wsvz_}) v->assign(wgrid_.size(), 0.0);
+  bins_.assign(grid_.size(), Bin{});
+  wbins_.assign(wgrid_.size(), WindowBin{});
   started_ = true;
 }
 
@@ -88,18 +90,20 @@ void FieldsObserver::on_sample(const Sample& s) {
       continue;
     }
     const double vx = s.vx[k], vy = s.vy[k], vz = s.vz[k];
-    cnt_[i] += 1;
-    svx_[i] += vx;
-    svy_[i] += vy;
-    svz_[i] += vz;
-    sv2_[i] += vx * vx + vy * vy + vz * vz;
-    bcnt_[i] += 1;
-    bsvz_[i] += vz;
+    Bin& b = bins_[i];
+    b.cnt += 1;
+    b.svx += vx;
+    b.svy += vy;
+    b.svz += vz;
+    b.sv2 += vx * vx + vy * vy + vz * vz;
+    b.bcnt += 1;
+    b.bsvz += vz;
     const std::size_t j = bin_of(wgrid_, s.x[k], zr);
     if (j != none) {
-      wcnt_[j] += 1;
-      wsvx_[j] += vx;
-      wsvz_[j] += vz;
+      WindowBin& w = wbins_[j];
+      w.cnt += 1;
+      w.svx += vx;
+      w.svz += vz;
     }
   }
   ++samples_;
@@ -113,16 +117,14 @@ void FieldsObserver::flush_window() {
   const double ns = static_cast<double>(std::max<std::size_t>(cur_win_samples_, 1));
   win_t_.push_back(cfg_.transient + (static_cast<double>(cur_win_) + 0.5) * window_len_);
   win_samples_.push_back(static_cast<double>(cur_win_samples_));
-  for (std::size_t j = 0; j < wgrid_.size(); ++j) {
-    const double c = wcnt_[j];
+  for (const WindowBin& w : wbins_) {
+    const double c = w.cnt;
     win_cnt_.push_back(c);
     win_n_.push_back(c / ns);
-    win_vx_.push_back(c > 0 ? wsvx_[j] / c : 0.0);
-    win_vz_.push_back(c > 0 ? wsvz_[j] / c : 0.0);
+    win_vx_.push_back(c > 0 ? w.svx / c : 0.0);
+    win_vz_.push_back(c > 0 ? w.svz / c : 0.0);
   }
-  std::fill(wcnt_.begin(), wcnt_.end(), 0.0);
-  std::fill(wsvx_.begin(), wsvx_.end(), 0.0);
-  std::fill(wsvz_.begin(), wsvz_.end(), 0.0);
+  std::fill(wbins_.begin(), wbins_.end(), WindowBin{});
   cur_win_samples_ = 0;
 }
 
@@ -130,39 +132,58 @@ void FieldsObserver::flush_block() {
   blk_t_.push_back(cfg_.transient + (static_cast<double>(cur_blk_) + 0.5) * cfg_.block_dt);
   blk_samples_.push_back(static_cast<double>(cur_blk_samples_));
   for (std::size_t i = 0; i < grid_.size(); ++i) {
-    blk_cnt_.push_back(bcnt_[i]);
-    blk_vz_.push_back(bcnt_[i] > 0 ? bsvz_[i] / bcnt_[i] : 0.0);
+    blk_cnt_.push_back(bins_[i].bcnt);
+    blk_vz_.push_back(bins_[i].bcnt > 0 ? bins_[i].bsvz / bins_[i].bcnt : 0.0);
   }
-  std::fill(bcnt_.begin(), bcnt_.end(), 0.0);
-  std::fill(bsvz_.begin(), bsvz_.end(), 0.0);
+  for (Bin& b : bins_) b.bcnt = b.bsvz = 0;
   cur_blk_samples_ = 0;
 }
+
+namespace {
+template <class B>
+std::vector<double> column(const std::vector<B>& bins, double B::*sum) {
+  std::vector<double> c(bins.size());
+  for (std::size_t i = 0; i < bins.size(); ++i) c[i] = bins[i].*sum;
+  return c;
+}
+template <class B>
+void set_column(std::vector<B>& bins, double B::*sum, const std::vector<double>& c, const H5Reader& in,
+                const std::string& name) {
+  if (c.size() != bins.size())
+    throw InputError(fmt::format("fields observer: '{}': {} holds {} bins, the grid {}", in.path().string(), name,
+                                 c.size(), bins.size()));
+  for (std::size_t i = 0; i < c.size(); ++i) bins[i].*sum = c[i];
+}
+}  // namespace
+
+std::vector<double> FieldsObserver::counts() const { return column(bins_, &Bin::cnt); }
 
 std::vector<double> FieldsObserver::density() const {
   std::vector<double> n(grid_.size(), 0.0);
   const double vol = grid_.dx * grid_.dz * ly_;
   if (samples_ == 0) return n;
-  for (std::size_t i = 0; i < n.size(); ++i) n[i] = cnt_[i] / (static_cast<double>(samples_) * vol);
+  for (std::size_t i = 0; i < n.size(); ++i) n[i] = bins_[i].cnt / (static_cast<double>(samples_) * vol);
   return n;
 }
 std::vector<double> FieldsObserver::mean_vx() const {
   std::vector<double> v(grid_.size(), 0.0);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = cnt_[i] > 0 ? svx_[i] / cnt_[i] : 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = bins_[i].cnt > 0 ? bins_[i].svx / bins_[i].cnt : 0.0;
   return v;
 }
 std::vector<double> FieldsObserver::mean_vz() const {
   std::vector<double> v(grid_.size(), 0.0);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = cnt_[i] > 0 ? svz_[i] / cnt_[i] : 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = bins_[i].cnt > 0 ? bins_[i].svz / bins_[i].cnt : 0.0;
   return v;
 }
 std::vector<double> FieldsObserver::temperature() const {
   // 3T = <v^2> - <v>^2 (Sec. sec:Description), per bin over all particle-samples.
   std::vector<double> T(grid_.size(), 0.0);
   for (std::size_t i = 0; i < T.size(); ++i) {
-    const double c = cnt_[i];
+    const Bin& b = bins_[i];
+    const double c = b.cnt;
     if (c < 2) continue;
-    const double mx = svx_[i] / c, my = svy_[i] / c, mz = svz_[i] / c;
-    T[i] = std::max(0.0, (sv2_[i] / c - (mx * mx + my * my + mz * mz)) / 3.0);
+    const double mx = b.svx / c, my = b.svy / c, mz = b.svz / c;
+    T[i] = std::max(0.0, (b.sv2 / c - (mx * mx + my * my + mz * mz)) / 3.0);
   }
   return T;
 }
@@ -177,7 +198,7 @@ void FieldsObserver::write(H5Writer& out, const std::string& g) const {
   out.dataset(g + "/vz", mean_vz(), {"z", "x"}, "sqrt(g d)", "time-averaged v_z");
   out.dataset(g + "/T", temperature(), {"z", "x"}, "m g d",
               "granular temperature, 3T = <v^2> - <v>^2 per bin");
-  out.dataset(g + "/count", cnt_, {"z", "x"}, "1", "particle-samples accumulated per bin", H5Store::I64);
+  out.dataset(g + "/count", counts(), {"z", "x"}, "1", "particle-samples accumulated per bin", H5Store::I64);
   out.attr(g, "samples", static_cast<std::int64_t>(samples_));
   out.attr(g, "sample_dt", cfg_.sample_dt);
   out.attr(g, "transient", cfg_.transient);
@@ -226,22 +247,23 @@ void FieldsObserver::save(H5Writer& out, const std::string& g) const {
       std::vector<double>{static_cast<double>(samples_), overflow_, static_cast<double>(cur_win_),
                           static_cast<double>(cur_win_samples_), static_cast<double>(cur_blk_),
                           static_cast<double>(cur_blk_samples_), static_cast<double>(windows_flushed_)});
-  put(out, g, "cnt", cnt_);
-  put(out, g, "svx", svx_);
-  put(out, g, "svy", svy_);
-  put(out, g, "svz", svz_);
-  put(out, g, "sv2", sv2_);
-  put(out, g, "wcnt", wcnt_);
-  put(out, g, "wsvx", wsvx_);
-  put(out, g, "wsvz", wsvz_);
+  // each sum as its own dataset, as before the sums of a bin were kept together
+  put(out, g, "cnt", column(bins_, &Bin::cnt));
+  put(out, g, "svx", column(bins_, &Bin::svx));
+  put(out, g, "svy", column(bins_, &Bin::svy));
+  put(out, g, "svz", column(bins_, &Bin::svz));
+  put(out, g, "sv2", column(bins_, &Bin::sv2));
+  put(out, g, "wcnt", column(wbins_, &WindowBin::cnt));
+  put(out, g, "wsvx", column(wbins_, &WindowBin::svx));
+  put(out, g, "wsvz", column(wbins_, &WindowBin::svz));
   put(out, g, "win_t", win_t_);
   put(out, g, "win_samples", win_samples_);
   put(out, g, "win_n", win_n_);
   put(out, g, "win_vx", win_vx_);
   put(out, g, "win_vz", win_vz_);
   put(out, g, "win_cnt", win_cnt_);
-  put(out, g, "bcnt", bcnt_);
-  put(out, g, "bsvz", bsvz_);
+  put(out, g, "bcnt", column(bins_, &Bin::bcnt));
+  put(out, g, "bsvz", column(bins_, &Bin::bsvz));
   put(out, g, "blk_t", blk_t_);
   put(out, g, "blk_samples", blk_samples_);
   put(out, g, "blk_vz", blk_vz_);
@@ -266,22 +288,25 @@ void FieldsObserver::restore(const H5Reader& in, const std::string& g) {
   cur_blk_ = static_cast<std::int64_t>(c[4]);
   cur_blk_samples_ = static_cast<std::size_t>(c[5]);
   windows_flushed_ = c.size() > 6 ? static_cast<std::size_t>(c[6]) : 0;
-  cnt_ = get(in, g, "cnt");
-  svx_ = get(in, g, "svx");
-  svy_ = get(in, g, "svy");
-  svz_ = get(in, g, "svz");
-  sv2_ = get(in, g, "sv2");
-  wcnt_ = get(in, g, "wcnt");
-  wsvx_ = get(in, g, "wsvx");
-  wsvz_ = get(in, g, "wsvz");
+  // the grids' sizes come from the file: the stored sums must match them before anything is
+  // allocated for them (a damaged geometry must not ask for an impossible grid)
+  if (get(in, g, "cnt").size() != grid_.size() || get(in, g, "wcnt").size() != wgrid_.size())
+    throw InputError(fmt::format("fields observer: '{}': the stored sums do not match the stored grid ({} x {}, "
+                                 "window grid {} x {})",
+                                 in.path().string(), grid_.nx, grid_.nz, wgrid_.nx, wgrid_.nz));
+  bins_.assign(grid_.size(), Bin{});
+  wbins_.assign(wgrid_.size(), WindowBin{});
+  for (auto [name, m] : {std::pair{"cnt", &Bin::cnt}, {"svx", &Bin::svx}, {"svy", &Bin::svy}, {"svz", &Bin::svz},
+                         {"sv2", &Bin::sv2}, {"bcnt", &Bin::bcnt}, {"bsvz", &Bin::bsvz}})
+    set_column(bins_, m, get(in, g, name), in, g + "/" + name);
+  for (auto [name, m] : {std::pair{"wcnt", &WindowBin::cnt}, {"wsvx", &WindowBin::svx}, {"wsvz", &WindowBin::svz}})
+    set_column(wbins_, m, get(in, g, name), in, g + "/" + name);
   win_t_ = get(in, g, "win_t");
   win_samples_ = get(in, g, "win_samples");
   win_n_ = get(in, g, "win_n");
   win_vx_ = get(in, g, "win_vx");
   win_vz_ = get(in, g, "win_vz");
   win_cnt_ = get(in, g, "win_cnt");
-  bcnt_ = get(in, g, "bcnt");
-  bsvz_ = get(in, g, "bsvz");
   blk_t_ = get(in, g, "blk_t");
   blk_samples_ = get(in, g, "blk_samples");
   blk_vz_ = get(in, g, "blk_vz");

@@ -62,7 +62,7 @@ class FieldsObserver : public Observer {
   std::vector<double> mean_vx() const;
   std::vector<double> mean_vz() const;
   std::vector<double> temperature() const;
-  const std::vector<double>& counts() const { return cnt_; }
+  std::vector<double> counts() const;
 
  private:
   void flush_window();
@@ -72,20 +72,28 @@ class FieldsObserver : public Observer {
   Grid grid_, wgrid_;
   double ly_ = 1, window_len_ = 1;
   bool started_ = false;
-  // whole-run sums per bin
-  std::vector<double> cnt_, svx_, svy_, svz_, sv2_;
+  // The sums of one bin side by side: a sample adds each sphere to one bin of each grid, and
+  // with one array per sum that touched seven cache lines per sphere, one per sum (the
+  // narrow box's 3400 bins x 7 sums x 8 B outgrow the L2 cache and evicted the engine's
+  // data). One line per bin: whole-run sums (cnt, svx, svy, svz, sv2), the block's (bcnt, bsvz).
+  struct alignas(64) Bin {
+    double cnt = 0, svx = 0, svy = 0, svz = 0, sv2 = 0, bcnt = 0, bsvz = 0;
+  };
+  struct alignas(32) WindowBin {
+    double cnt = 0, svx = 0, svz = 0;
+  };
+  std::vector<Bin> bins_;
+  std::vector<WindowBin> wbins_;
   std::size_t samples_ = 0;
   double overflow_ = 0;  // particle-samples above zmax
   // current window (index cur_win_) and the stored ones
   std::int64_t cur_win_ = -1;
   std::size_t cur_win_samples_ = 0;
-  std::vector<double> wcnt_, wsvx_, wsvz_;
   std::vector<double> win_t_, win_samples_, win_n_, win_vx_, win_vz_, win_cnt_;  // since the last flush
   std::size_t windows_flushed_ = 0;
   // current block and the stored ones
   std::int64_t cur_blk_ = -1;
   std::size_t cur_blk_samples_ = 0;
-  std::vector<double> bcnt_, bsvz_;
   std::vector<double> blk_t_, blk_samples_, blk_vz_, blk_cnt_;
 };
 
