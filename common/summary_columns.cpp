@@ -13,6 +13,7 @@ const std::vector<SummaryColumn>& sweep_summary_columns() {
       {"seed", T::Integer, "1", "run.seed of the point"},
       {"seed_index", T::Integer, "1", "index of the seed among the point's seeds"},
       {"amplitude", T::Real, "d", "drive amplitude A"},
+      {"lx", T::Real, "d", "box length l_x"},
       {"C_mean", T::Real, "sqrt(g d)", "C of the time-averaged field <v_z(x, z)>_t"},
       {"C_err", T::Real, "sqrt(g d)", "error of C_mean (blocks)"},
       {"C_star", T::Real, "1", "C_mean / (A omega)"},

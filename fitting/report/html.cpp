@@ -131,7 +131,8 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
   pg.raw("<p>Sections: <a href=\"#convection\">convection intensity</a> &middot; <a "
          "href=\"#tau\">correlation time</a> &middot; <a href=\"#structure\">structure "
          "factor</a> &middot; <a href=\"#amplitude\">critical amplitude</a> &middot; <a "
-         "href=\"#ps\">P<sub>s</sub>(|a|)</a> &middot; <a href=\"#cost\">cost</a></p>\n");
+         "href=\"#ps\">P<sub>s</sub>(|a|)</a> &middot; <a href=\"#fidelity\">fidelity to the paper</a> &middot; "
+         "<a href=\"#cost\">cost</a></p>\n");
 
   // --- convection intensity
   pg.h2("convection", "Convection intensity");
@@ -301,6 +302,28 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
          "in units of the fit's scale s and is read as a = s r; Swift-Hohenberg has no mapping onto "
          "A<sub>c</sub>'s units and is compared in units of each one's mean (shape only). "
          "&ndash;: no fit, or no run at these parameters.");
+  }
+
+  // --- fidelity
+  pg.h2("fidelity", "Fidelity to the paper");
+  if (!d.contains("fidelity") || d["fidelity"].empty()) {
+    pg.missing("No sweep summary, so nothing to set beside the paper's numbers.");
+  } else {
+    pg.p(html_escape(d.value("fidelity_rule", "")) + " The same table is fidelity.csv beside this page.");
+    std::vector<std::vector<std::string>> rows;
+    auto value = [](const json& r, const char* k, const char* e) {
+      const json& v = r.value(k, json());
+      if (v.is_string()) return html_escape(v.get<std::string>());
+      if (!v.is_number()) return std::string("&ndash;");
+      const json& err = r.value(e, json());
+      return num(v, "{:.4g}") + (err.is_number() ? " &plusmn; " + num(err, "{:.2g}") : std::string(""));
+    };
+    for (const auto& r : d["fidelity"])
+      rows.push_back({html_escape(r.value("quantity", "")), html_escape(r.value("box", "")),
+                      html_escape(r.value("boundary", "")), html_escape(r.value("sweep", "")),
+                      value(r, "paper", "paper_err"), value(r, "ours", "ours_err"), html_escape(r.value("agrees", "")),
+                      html_escape(r.value("note", ""))});
+    pg.table({"quantity", "box", "boundary", "sweep", "paper", "ours", "agrees?", "note"}, rows);
   }
 
   // --- cost

@@ -13,6 +13,7 @@
 #include "common/error.hpp"
 #include "common/provenance.hpp"
 #include "common/text_file.hpp"
+#include "fitting/report/fidelity.hpp"
 #include "fitting/report/html.hpp"
 #include "fitting/report/report_data.hpp"
 
@@ -89,6 +90,7 @@ ReportResult build_report(const Scene& sc, const fs::path& out_dir, const std::s
   res.data["scene"] = sc.to_toml();
   const fs::path data_path = out_dir / "report_data.json";
   write_atomic(data_path, res.data.dump(1) + "\n");
+  write_atomic(out_dir / "fidelity.csv", fidelity_csv(res.data.value("fidelity", nlohmann::json::array())));
 
   const fs::path figdir = out_dir / "figures";
   const fs::path list = figdir / "written.txt", err = figdir / "stderr.txt";

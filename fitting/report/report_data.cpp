@@ -22,6 +22,7 @@
 #include "fitting/data_table.hpp"
 #include "fitting/fit_summary.hpp"
 #include "fitting/power_law.hpp"
+#include "fitting/report/fidelity.hpp"
 #include "fitting/report/ps_compare.hpp"
 #include "fitting/samples.hpp"
 #include "granular/analysis/analysis_file.hpp"
@@ -60,18 +61,87 @@ json ps_curve(const std::string& label, stationary::Model m, double eps, double 
 struct Group {
   std::string label;
   DataTable table;
+  std::string key;  // its branch (or boundary); empty for a table without either
 };
 
 // One curve per branch (a boundary and one combination of the sweep's axes); summaries
 // written before sweeps had axes carry no branch column, and their branch is their boundary.
 std::vector<Group> sweep_groups(const std::string& file, const DataTable& t) {
   const char* key = t.has_text("branch") ? "branch" : "boundary";
-  if (!t.has_text(key)) return {{stem(file), t}};
+  if (!t.has_text(key)) return {{stem(file), t, ""}};
   std::vector<Group> g;
   std::set<std::string> seen;
   for (const auto& b : t.text(key))
-    if (seen.insert(b).second) g.push_back({stem(file) + " [" + b + "]", t.where(key, b)});
+    if (seen.insert(b).second) g.push_back({stem(file) + " [" + b + "]", t.where(key, b), b});
   return g;
+}
+
+// What the fidelity table (fidelity.hpp) needs of a sweep beyond its columns: its boundary
+// and box, the error of omega_c, delta omega from the transition.csv written beside the
+// summary, and lambda_c = 1/k_c at the point nearest threshold.
+void describe_for_fidelity(const std::string& file, const Group& g, json& s) {
+  const DataTable& t = g.table;
+  if (t.has_text("boundary") && t.rows()) s["boundary"] = t.text("boundary").front();
+  if (t.has("lx") && t.rows() && std::isfinite(t.col("lx").front())) s["lx"] = t.col("lx").front();
+  // the sweep's frequencies, and half their spacing around omega_c: the paper's error, "given
+  // by the resolution of the simulations in omega"
+  std::vector<double> w;
+  if (t.has("omega"))
+    for (double x : t.col("omega"))
+      if (std::isfinite(x)) w.push_back(x);
+  std::sort(w.begin(), w.end());
+  w.erase(std::unique(w.begin(), w.end()), w.end());
+  const double wc = s.contains("omega_c") && s["omega_c"].is_number() ? s["omega_c"].get<double>() : kNaN;
+  auto half_spacing_at = [&](double x) {
+    if (!std::isfinite(x) || w.size() < 2) return kNaN;
+    const auto hi = std::upper_bound(w.begin(), w.end(), x);
+    if (hi == w.begin() || hi == w.end()) return kNaN;  // outside the sweep: no bracket
+    return 0.5 * (*hi - *(hi - 1));
+  };
+  s["omega_c_err"] = half_spacing_at(wc);
+  s["omega_c_from"] = "eps column; error: half the omega spacing around omega_c";
+  // transition.csv beside summary.csv / summary.h5 (granular/sweep/summary.hpp)
+  const fs::path tr = fs::path(file).parent_path() / "transition.csv";
+  std::error_code ec;
+  if (fs::exists(tr, ec)) {
+    try {
+      const DataTable tt = DataTable::load(tr);
+      const char* key = tt.has_text("branch") ? "branch" : "boundary";
+      if (tt.has_text(key) && tt.has_text("reading"))
+        for (std::size_t i = 0; i < tt.rows(); ++i) {
+          if (tt.text(key)[i] != g.key || tt.text("reading")[i] != "field") continue;
+          const double dw = tt.col_or_nan("delta_omega")[i];
+          const double w1 = tt.col_or_nan("omega_1")[i], w2 = tt.col_or_nan("omega_2")[i];
+          if (std::isfinite(dw)) {
+            s["delta_omega"] = dw;
+            s["delta_omega_err"] = std::hypot(half_spacing_at(w1), half_spacing_at(w2));
+          }
+          const double half_err = tt.col_or_nan("omega_half_err")[i];
+          const std::string from = tt.has_text("eps_from") ? tt.text("eps_from")[i] : "";
+          if (from.rfind("roll odds", 0) == 0 && std::isfinite(half_err)) {
+            s["omega_c_err"] = half_err;
+            s["omega_c_from"] = "odds of rolls (transition.csv): the logistic fit's error";
+          }
+        }
+    } catch (const InputError& e) {
+      s["omega_c_from"] = std::string("transition.csv unreadable: ") + e.what();
+    }
+  }
+  // lambda_c = 1/k_c at the point nearest threshold
+  if (t.has("k_c") && t.has("eps")) {
+    const auto& k = t.col("k_c");
+    const auto& e = t.col("eps");
+    const auto ke = t.col_or_nan("k_c_err");
+    std::size_t best = t.rows();
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (std::isfinite(k[i]) && k[i] > 0 && std::isfinite(e[i]) && (best == t.rows() || std::abs(e[i]) < std::abs(e[best])))
+        best = i;
+    if (best < t.rows()) {
+      s["lambda_c"] = 1 / k[best];
+      s["lambda_c_err"] = ke[best] / (k[best] * k[best]);
+      s["lambda_eps"] = e[best];
+    }
+  }
 }
 
 double median(std::vector<double> v) {
@@ -139,6 +209,7 @@ void gather_sweeps(const Scene& sc, json& out) {
         for (std::size_t i = 0; i < w.size(); ++i) wc.push_back(w[i] / (1 + e[i]));
         s["omega_c"] = median(wc);
       }
+      describe_for_fidelity(file, g, s);
       sweeps.push_back(s);
 
       // <A_c>(eps): cubic and quintic fits, in the paper's convention (a = A_c) and, where
@@ -457,6 +528,8 @@ json gather_report_data(const Scene& sc) {
   gather_sweeps(sc, out);
   gather_structure(sc, out);
   gather_ps(sc, out);
+  out["fidelity"] = fidelity_table(out, sc.str("paper.box"));
+  out["fidelity_rule"] = rule_text();
   return out;
 }
 

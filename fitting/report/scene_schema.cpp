@@ -49,6 +49,9 @@ const SceneSchema& report_schema() {
     s.real("paper.sigma", 8e-4, 0.0, 1.0, "1", "paper's quintic sigma drawn in the figures");
     s.real("paper.omega_c", 33.4, 0.0, 1e4, "1/sqrt(d/g)", "paper's omega_c (narrow EBC/PBC)");
     s.real("paper.xi", 0.59, 0.0, 10.0, "1", "paper's exponent of tau_v (narrow)");
+    s.choice("paper.box", "narrow", {"narrow", "wide"},
+             "the paper's box the fidelity table compares a sweep with when its summary has no lx column "
+             "(summaries written before it had one); with lx: l_x = 50 is narrow, 400 wide");
     // The exact P_s curves drawn when no input fixes their parameters (the demo).
     s.real_list("theory.eps", {-0.05, 0.0, 0.05}, -1.0, 1.0, "1",
                 "eps values of the exact P_s curves drawn at the paper's eta and sigma");

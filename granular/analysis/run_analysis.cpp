@@ -331,6 +331,7 @@ AnalysisResult analyze_run(const std::filesystem::path& run_file, const Analysis
   j["file"] = run_file.string();
   j["omega"] = omega;
   j["amplitude"] = A;
+  j["lx"] = scene.real("box.lx");
   j["boundary"] = scene.str("box.x_boundary");
   j["seed"] = r.seed;
   j["t"] = attr_or(in, "/", "t", kNaN);

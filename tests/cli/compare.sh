@@ -96,7 +96,7 @@ done
 ! grep -Eiq '(src|href)="(https?:|//|file:)|<link|<script' "$H" || fail "external reference in the page"
 grep -q "absent_sh.h5" "$H" || fail "the missing SH file is not named on the page"
 $PY - "$T/out/report_data.json" "$T" <<'PYEOF' || fail "report data"
-import json, sys, h5py
+import csv, json, sys, h5py
 d = json.load(open(sys.argv[1]))
 T = sys.argv[2]
 fits = {f["label"]: f for f in d["amplitude_fits"]}
@@ -135,6 +135,16 @@ assert srcs == ["langevin", "particles", "particles", "particles", "sh"], srcs
 kinds = [c["kind"] for c in d["costs"]]
 assert len(kinds) == 3, kinds                                    # the absent SH file has no cost row
 assert d["costs"][0]["wall_seconds"] == 12.5 * 34 and d["costs"][0]["work"] == 34e6, d["costs"][0]
+# the fidelity table (its rule: tests/fitting/test_fidelity.cpp): the synthetic sweeps have
+# no lx column, so they are compared with the narrow box (paper.box); EBC's omega_c is 33.4
+# exactly, with half the 0.5 spacing as its error; the page states the rule
+fid = list(csv.DictReader(open(f"{T}/out/fidelity.csv")))
+row = [r for r in fid if r["quantity"] == "omega_c" and r["boundary"] == "ebc"][0]
+assert (row["box"], float(row["paper"]), float(row["ours"]), float(row["ours_err"]), row["agrees"]) == \
+    ("narrow", 33.4, 33.4, 0.25, "yes"), row
+assert "paper.box" in row["note"], row
+assert any(r["quantity"] == "omega_c(PBC) - omega_c(EBC)" for r in fid), fid
+assert "within two combined errors" in open(f"{T}/out/report.html").read()
 with h5py.File(f"{T}/sh.h5", "r") as f:
     sh_cost = [c for c in d["costs"] if c["input"] == f"{T}/sh.h5"][0]
     assert sh_cost["wall_seconds"] == f.attrs["wall_seconds"] and sh_cost["work"] == f.attrs["steps"], sh_cost
