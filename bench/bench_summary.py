@@ -57,11 +57,13 @@ def main(d):
         if "benchmarks" not in j:
             continue
         print(f"### {os.path.basename(path)[:-5]}\n")
-        print("| benchmark | real time | CPU time | items/s |\n|---|---|---|---|")
+        print("| benchmark | real time | CPU time | counters |\n|---|---|---|---|")
+        std = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
+               "repetition_index", "threads", "iterations", "real_time", "cpu_time", "time_unit"}
         for b in j["benchmarks"]:
-            ips = b.get("items_per_second")
+            counters = ", ".join(f"{k} = {v:.4g}" for k, v in b.items() if k not in std and isinstance(v, (int, float)))
             print(f"| {b['name']} | {b['real_time']:.4g} {b['time_unit']} | {b['cpu_time']:.4g} {b['time_unit']} "
-                  f"| {'' if ips is None else f'{ips:.4g}'} |")
+                  f"| {counters} |")
         print()
 
 
