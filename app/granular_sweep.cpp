@@ -48,15 +48,15 @@ void sweep(const SweepCliOptions& o) {
       nlohmann::json axes = nlohmann::json::object();
       for (const auto& a : p.axes) axes[a.key] = a.value;
       pts.push_back({{"name", p.name}, {"omega", p.omega}, {"boundary", p.boundary}, {"branch", p.branch()},
-                     {"axes", axes}, {"seed", p.seed}, {"duration", duration(p)}});
+                     {"axes", axes}, {"seed", p.seed}, {"duration", duration(p)}, {"start_from", p.start_from}});
     }
     if (o.common.json) emit_json({{"points", pts}, {"out", plan.out_dir.string()}});
     else
       for (const auto& p : plan.points) {
         std::string axes;
         for (const auto& a : p.axes) axes += fmt::format(" {}={}", a.key, a.text);
-        fmt::print("{} omega={} boundary={}{} seed={} duration={}\n", p.name, p.omega, p.boundary, axes, p.seed,
-                   duration(p));
+        fmt::print("{} omega={} boundary={}{} seed={} duration={}{}\n", p.name, p.omega, p.boundary, axes, p.seed,
+                   duration(p), p.start_from.empty() ? "" : " from=" + p.start_from);
       }
     return;
   }
@@ -112,6 +112,15 @@ void sweep(const SweepCliOptions& o) {
                    b, reading, t[reading]["omega_c_lines"].dump(), t[reading]["omega_1"].dump(),
                    t[reading]["omega_2"].dump(), t[reading]["delta_omega"].dump(), t[reading]["omega_cross"].dump());
       fmt::print("{}: eps from the {} omega_c = {}\n", b, t["eps_from"].get<std::string>(), t["omega_c_eps"].dump());
+    }
+    if (j.contains("continuation")) {
+      const auto& c = j["continuation"];
+      fmt::print("continuation {}: {} of {} points started from their neighbour's final state, discarding {} time "
+                 "units each instead of {}: {} simulated time units fewer than fresh starts for the same "
+                 "statistics\n",
+                 c["direction"].get<std::string>(), c["continued_points"].get<std::size_t>(),
+                 j["points"].get<std::size_t>(), c["transient_continued"].dump(), c["transient_fresh"].dump(),
+                 c["time_units_saved"].dump());
     }
   }
 }

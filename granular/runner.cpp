@@ -301,12 +301,40 @@ nlohmann::json run_summary(const Simulation& sim, double wall_seconds, double t_
   return j;
 }
 
+namespace {
+// The final state of `run` as placements for a Simulation of `n` spheres whose floor is at
+// `floor_z` now: heights shifted with the floor, so every gap to it is kept.
+std::vector<Simulation::Placement> final_state_of(const std::filesystem::path& run, std::size_t n, double floor_z,
+                                                  double& t_then) {
+  H5Reader in(run);
+  if (!in.exists("/final") || !in.has_attr("/final", "floor_z"))
+    throw InputError(fmt::format("'{}': no final state (/final) to start from", run.string()));
+  std::vector<std::vector<double>> c;
+  for (const char* k : {"x", "y", "z", "vx", "vy", "vz"}) c.push_back(in.real(std::string("/final/") + k));
+  for (const auto& v : c)
+    if (v.size() != n)
+      throw InputError(fmt::format("'{}' holds {} spheres in /final; this scene has {}", run.string(), v.size(), n));
+  const double dz = floor_z - in.attr_real("/final", "floor_z");
+  t_then = in.has_attr("/final", "t") ? in.attr_real("/final", "t") : 0.0;
+  std::vector<Simulation::Placement> p(n);
+  for (std::size_t k = 0; k < n; ++k) p[k] = {c[0][k], c[1][k], c[2][k] + dz, c[3][k], c[4][k], c[5][k]};
+  return p;
+}
+}  // namespace
+
 RunResult run_scene(const Scene& scene, const RunOptions& opt, const std::vector<Observer*>& extra) {
   check_scene_limits(scene);  // before any allocation: a giant scene is refused at once
   end_time(scene, opt);
   Simulation sim(scene, opt.tuning);
+  double t_then = 0;
+  if (!opt.start_from.empty())
+    sim.place(final_state_of(opt.start_from, sim.n_particles(), sim.sample().floor_z, t_then));
   RunObservers obs = make_run_observers(scene, sim, opt, extra);
   H5Writer out(opt.out_dir / opt.file_name, H5Mode::Create);
+  if (!opt.start_from.empty()) {
+    out.attr("/", "started_from", std::filesystem::absolute(opt.start_from).lexically_normal().string());
+    out.attr("/", "started_from_t", t_then);
+  }
   return drive_run(scene, sim, opt, obs, out);
 }
 

@@ -39,6 +39,12 @@ struct RunOptions {
   bool standard_observers = true;  // attach make_standard_observers(scene)
   EngineTuning tuning;             // how the engine runs (the same trajectory whatever it is)
   std::string checkpoint = "latest";  // resume_run: "latest" or "previous"
+  // run_scene: start from the final state (/final) of this run file instead of run.init,
+  // every sphere's height shifted by the difference of the two floors' heights (a
+  // continuation sweep's point starts from its neighbour's end: sweep_plan.hpp). The file's
+  // sphere count must be the scene's. Recorded in RUN.h5 as the root attributes
+  // started_from and started_from_t.
+  std::filesystem::path start_from;
 };
 
 struct RunResult {

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <algorithm>
+#include <map>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -35,6 +37,11 @@ SceneSchema build() {
                 "further axes, each \"KEY = [VALUE, ...]\" over one scalar scene key: the points are their "
                 "product with the boundaries, frequencies and seeds; one branch (omega_c, delta omega) per "
                 "combination and boundary");
+  s.choice("sweep.continuation", "none", {"none", "up", "down", "both"},
+           "each point starts from the final state of its neighbour in omega: up (from the next lower omega), "
+           "down (from the next higher), both (two chains); none: every point from run.init");
+  s.real("sweep.continued_transient", -1.0, -1.0, 1e12, "sqrt(d/g)",
+         "observe.transient of a point that starts from its neighbour's final state (-1: the scene's)");
   s.string("sweep.out", "sweep", "output directory (relative: to the working directory)");
   s.integer("sweep.workers", 0, 0, 4096, "simultaneous points on this machine (0: every core)");
   s.real("analysis.min_occupancy", 0.1, 0.0, 1e6, "1",
@@ -80,7 +87,7 @@ const SceneSchema& sweep_schema() {
 }
 
 std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index,
-                         const std::vector<AxisValue>& axes) {
+                         const std::vector<AxisValue>& axes, const std::string& direction) {
   std::uint64_t h = base;
   std::uint64_t x = Rng::splitmix64(h);
   auto mix = [&](const std::string& s) {
@@ -90,6 +97,7 @@ std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double
     }
   };
   mix(boundary);
+  if (!direction.empty()) mix("\x1e" + direction);  // none: the hash of a sweep without continuation
   // each axis as "key=literal", separated so that ("a", "bc") and ("ab", "c") differ
   for (const auto& a : axes) mix("\x1f" + a.key + "=" + a.literal);
   h = x ^ std::bit_cast<std::uint64_t>(omega);
@@ -161,8 +169,14 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   p.points.reserve(static_cast<std::size_t>(points));
   // Near points differ only in duration and seed count: their seeds come from the same hash,
   // so moving a frequency between the lists keeps its trajectories.
+  p.continuation = s.str("sweep.continuation");
+  p.continued_transient = s.real("sweep.continued_transient");
+  std::vector<std::string> directions{""};
+  if (p.continuation == "up" || p.continuation == "down") directions = {p.continuation};
+  if (p.continuation == "both") directions = {"up", "down"};
   constexpr std::size_t kMaxName = 240;
-  auto add = [&](const std::vector<AxisValue>& combo, const std::string& b, double w, int seeds, double duration) {
+  auto add = [&](const std::vector<AxisValue>& combo, const std::string& b, const std::string& dir, double w,
+                 int seeds, double duration) {
     std::string prefix;
     for (const auto& a : combo) prefix += fmt::format("{}-{}_", a.key, a.text);
     for (int k = 0; k < seeds; ++k) {
@@ -170,11 +184,12 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
       pt.index = p.points.size();
       pt.axes = combo;
       pt.boundary = b;
+      pt.direction = dir;
       pt.omega = w;
       pt.seed_index = k;
-      pt.seed = point_seed(base_seed, b, w, k, combo);
+      pt.seed = point_seed(base_seed, b, w, k, combo, dir);
       pt.duration = duration;
-      pt.name = fmt::format("{}{}_w{:.4f}_s{}", prefix, b, w, k);
+      pt.name = fmt::format("{}{}{}_w{:.4f}_s{}", prefix, b, dir.empty() ? "" : "_" + dir, w, k);
       // a file name has at most 255 bytes on the usual file systems; refuse here, not when
       // the point's directory cannot be made
       if (pt.name.size() > kMaxName)
@@ -184,11 +199,36 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
       p.points.push_back(pt);
     }
   };
+  const double n_dirs = static_cast<double>(directions.size());
+  if (points * n_dirs > kMaxPoints)
+    throw InputError(fmt::format("{}: the sweep has {:.0f} points with its {} continuation chains, more than the "
+                                 "limit of {:.0f}",
+                                 file.string(), points * n_dirs, p.continuation, kMaxPoints));
   for (const auto& combo : axis_combinations(axes))
-    for (const auto& b : bcs) {
-      for (double w : omegas) add(combo, b, w, nseeds, 0.0);
-      for (double w : near) add(combo, b, w, near_seeds, near_duration);
-    }
+    for (const auto& b : bcs)
+      for (const auto& dir : directions) {
+        const std::size_t first = p.points.size();
+        for (double w : omegas) add(combo, b, dir, w, nseeds, 0.0);
+        for (double w : near) add(combo, b, dir, w, near_seeds, near_duration);
+        if (dir.empty()) {
+          for (std::size_t i = first; i < p.points.size(); ++i) p.points[i].chain = p.chains++;
+          continue;
+        }
+        // one chain per seed index, in omega order (down: from the top); each point starts
+        // from the one before it in its chain
+        std::map<int, std::vector<std::size_t>> by_seed;
+        for (std::size_t i = first; i < p.points.size(); ++i) by_seed[p.points[i].seed_index].push_back(i);
+        for (auto& [k, idx] : by_seed) {
+          std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t c) {
+            return dir == "up" ? p.points[a].omega < p.points[c].omega : p.points[a].omega > p.points[c].omega;
+          });
+          for (std::size_t j = 0; j < idx.size(); ++j) {
+            p.points[idx[j]].chain = p.chains;
+            if (j > 0) p.points[idx[j]].start_from = p.points[idx[j - 1]].name;
+          }
+          ++p.chains;
+        }
+      }
   std::unordered_set<std::string> names;
   names.reserve(p.points.size());
   for (const auto& pt : p.points)
@@ -200,7 +240,7 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
 }
 
 std::string Point::branch() const {
-  std::string b = boundary;
+  std::string b = boundary + (direction.empty() ? "" : " " + direction);
   for (const auto& a : axes) b += fmt::format(" {}={}", a.key, a.text);
   return b;
 }
@@ -213,6 +253,8 @@ Scene Plan::scene_of(const Point& pt) const {
   all.push_back(fmt::format("run.seed={}", pt.seed));
   const double d = pt.duration > 0 ? pt.duration : duration;
   if (d > 0) all.push_back("run.duration=" + toml_real(d));
+  if (!pt.start_from.empty() && continued_transient >= 0)
+    all.push_back("observe.transient=" + toml_real(continued_transient));
   return Scene::parse(granular_schema(), base_scene_text, base_scene_file.string(), all);
 }
 

@@ -10,6 +10,8 @@
 //   duration = 2000.0                       # run.duration of each point (0: the scene's)
 //   set = ["observe.column_dt=0.1"]         # extra settings for every point
 //   axes = ["drive.amplitude = [0.1, 0.2]"] # further axes: any scalar scene key, with its values
+//   continuation = "none"                   # or "up", "down", "both": see below
+//   continued_transient = -1.0              # observe.transient of a continued point (-1: the scene's)
 //   out = "sweeps/narrow_ebc"               # output directory (relative to the working dir)
 //   workers = 0                             # 0: every core
 //   [sweep.near]                            # optional: points near the threshold
@@ -28,6 +30,14 @@
 // run.duration (sweep.duration). A key in sweep.set cannot be an axis too. The points of one
 // axes combination and boundary form a branch: the transition (omega_c, delta omega) is found
 // per branch, and eps of a point is taken from its branch's omega_c (summary.hpp).
+//
+// Continuation. With sweep.continuation = "up" each point starts from the final state of the
+// point of the next lower omega (of the same axes, boundary and seed index; the lowest starts
+// from run.init), so it needs a shorter transient (sweep.continued_transient); "down" goes
+// from the highest omega down; "both" makes both chains. The direction is part of the point's
+// name ("ebc_up_w33.0000_s0") and of its branch ("ebc up"), so each direction gets its own
+// <C>_t(omega) and omega_c, and hysteresis or metastability shows as two branches that differ.
+// The points of one chain run one after the other; chains run in parallel.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -55,6 +65,9 @@ struct Point {
   std::size_t index = 0;
   std::vector<AxisValue> axes;  // one per axis of the plan, in the plan's order
   std::string boundary;
+  std::string direction;   // "up" or "down" in a continuation sweep, else empty
+  std::string start_from;  // the point whose final state this one starts from (empty: run.init)
+  std::size_t chain = 0;   // the points of one chain run in order (a plain sweep: one point each)
   double omega = 0;
   int seed_index = 0;
   std::uint64_t seed = 0;
@@ -70,6 +83,9 @@ struct Plan {
   std::string base_scene_text;  // the base scene file's text
   std::vector<Point> points;
   std::vector<std::string> axis_keys;  // sweep.axes's keys, in order
+  std::string continuation = "none";   // sweep.continuation
+  double continued_transient = -1;     // observe.transient of a point with start_from (< 0: the scene's)
+  std::size_t chains = 0;              // number of chains (a plain sweep: one per point)
   std::vector<std::string> sets;  // every point's extra settings (before its own)
   double duration = 0;            // 0: the base scene's run.duration
   std::filesystem::path out_dir;
@@ -87,6 +103,6 @@ Plan load_plan(const std::filesystem::path& sweep_file, const std::vector<std::s
 
 // `axes`: the point's axis values (none: the hash of a sweep without axes).
 std::uint64_t point_seed(std::uint64_t base, const std::string& boundary, double omega, int seed_index,
-                         const std::vector<AxisValue>& axes = {});
+                         const std::vector<AxisValue>& axes = {}, const std::string& direction = "");
 
 }  // namespace lf::granular::sweep

@@ -4,7 +4,9 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -105,6 +107,16 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
         spdlog::warn("sweep: {}: {}; resumed from the previous checkpoint instead", pt.name, latest.what());
       }
       if (resumed) *resumed = true;
+    } else if (!pt.start_from.empty()) {
+      // a continuation: from the final state of the point before it in its chain, which the
+      // chain's order has finished (run_sweep)
+      const fs::path prev = plan.out_dir / pt.start_from / "RUN.h5";
+      if (!fs::exists(plan.out_dir / pt.start_from / "result.json"))
+        throw RunError(fmt::format("{} starts from {}, which has not finished", pt.name, pt.start_from));
+      ro.start_from = prev;
+      spdlog::info("sweep: {} starts from {}'s final state (omega = {}, {})", pt.name, pt.start_from, pt.omega,
+                   pt.branch());
+      res = run_scene(scene, ro);
     } else {
       spdlog::info("sweep: {} starts (omega = {}, {}, seed {})", pt.name, pt.omega, pt.branch(), pt.seed);
       res = run_scene(scene, ro);
@@ -134,6 +146,8 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
   for (const auto& v : pt.axes) axes[v.key] = v.value;
   row["axes"] = axes;
   row["branch"] = pt.branch();
+  row["direction"] = pt.direction;
+  row["started_from"] = pt.start_from;
   write_json_atomic(result, row);
   return row;
 }
@@ -141,10 +155,28 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
 SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
   SweepOutcome out;
   out.points = plan.points.size();
-  std::vector<const Point*> mine;
+  // the work is chains: a chain's points run in order, one after the other (a plain sweep
+  // has one point per chain); chain c runs on rank c mod K
+  std::map<std::size_t, std::vector<const Point*>> by_chain;
   for (const auto& p : plan.points)
-    if (!opt.summary_only && static_cast<int>(p.index % static_cast<std::size_t>(opt.ranks)) == opt.rank)
-      mine.push_back(&p);
+    if (!opt.summary_only && static_cast<int>(p.chain % static_cast<std::size_t>(opt.ranks)) == opt.rank)
+      by_chain[p.chain].push_back(&p);
+  std::vector<std::vector<const Point*>> mine;
+  for (auto& [c, pts] : by_chain) {
+    // in the chain's order: each point after the one it starts from
+    std::vector<const Point*> ordered;
+    std::set<std::string> placed;
+    while (ordered.size() < pts.size()) {
+      const std::size_t before = ordered.size();
+      for (const Point* q : pts)
+        if (!placed.count(q->name) && (q->start_from.empty() || placed.count(q->start_from))) {
+          ordered.push_back(q);
+          placed.insert(q->name);
+        }
+      if (ordered.size() == before) throw std::logic_error("sweep: a chain whose start is not in it");
+    }
+    mine.push_back(std::move(ordered));
+  }
   int workers = opt.workers > 0 ? opt.workers : plan.workers;
   if (workers <= 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   workers = std::max(1, std::min<int>(workers, static_cast<int>(mine.size())));
@@ -157,29 +189,36 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
     while (!stop.load() && !interrupted()) {
       const std::size_t i = next.fetch_add(1);
       if (i >= mine.size()) return;
-      bool intr = false, res = false, skip = false;
-      try {
-        run_point(plan, *mine[i], &intr, &res, &skip, opt.tuning);
-        std::lock_guard lock(m);
-        if (intr) {
-          out.interrupted = true;
-          stop = true;
-        } else if (skip) {
-          ++out.skipped_here;
-        } else {
-          ++out.run_here;
-          if (res) ++out.resumed_here;
+      for (const Point* pt : mine[i]) {
+        if (stop.load() || interrupted()) return;
+        bool intr = false, res = false, skip = false;
+        try {
+          run_point(plan, *pt, &intr, &res, &skip, opt.tuning);
+          std::lock_guard lock(m);
+          if (intr) {
+            out.interrupted = true;
+            stop = true;
+          } else if (skip) {
+            ++out.skipped_here;
+          } else {
+            ++out.run_here;
+            if (res) ++out.resumed_here;
+          }
+        } catch (const std::exception& e) {
+          std::lock_guard lock(m);
+          ++out.failed_here;
+          failures.push_back(fmt::format("{}: {}", pt->name, e.what()));
+          spdlog::error("sweep: point {} failed: {}", pt->name, e.what());
+          break;  // the rest of its chain starts from it
         }
-      } catch (const std::exception& e) {
-        std::lock_guard lock(m);
-        ++out.failed_here;
-        failures.push_back(fmt::format("{}: {}", mine[i]->name, e.what()));
-        spdlog::error("sweep: point {} failed: {}", mine[i]->name, e.what());
+        if (stop.load()) return;
       }
     }
   };
-  spdlog::info("sweep: rank {}/{} runs {} of {} points on {} workers", opt.rank, opt.ranks, mine.size(),
-               plan.points.size(), workers);
+  std::size_t my_points = 0;
+  for (const auto& c : mine) my_points += c.size();
+  spdlog::info("sweep: rank {}/{} runs {} of {} points ({} chains) on {} workers", opt.rank, opt.ranks, my_points,
+               plan.points.size(), mine.size(), workers);
   std::vector<std::thread> pool;
   for (int w = 1; w < workers; ++w) pool.emplace_back(work);
   work();
@@ -195,6 +234,30 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
       else ++missing;
     }
     out.summary = write_summary(rows, plan.amplitude, plan.out_dir);
+    // what continuation saves: each continued point discards continued_transient instead of
+    // the scene's observe.transient
+    if (plan.continuation != "none") {
+      std::size_t continued = 0;
+      double fresh = 0, saved = 0, cont = 0;
+      for (const auto& p : plan.points) {
+        const Scene sc = plan.scene_of(p);
+        if (p.start_from.empty()) {
+          fresh = sc.real("observe.transient");
+          continue;
+        }
+        ++continued;
+        cont = sc.real("observe.transient");
+        Point as_fresh = p;
+        as_fresh.start_from.clear();
+        saved += plan.scene_of(as_fresh).real("observe.transient") - sc.real("observe.transient");
+      }
+      out.summary["continuation"] = {{"direction", plan.continuation},
+                                     {"chains", plan.chains},
+                                     {"continued_points", continued},
+                                     {"transient_fresh", fresh},
+                                     {"transient_continued", cont},
+                                     {"time_units_saved", saved}};
+    }
     out.summary["points"] = plan.points.size();
     out.summary["finished"] = rows.size();
     out.summary["missing"] = missing;

@@ -4,7 +4,8 @@
 # a sweep stopped early (shorter duration) and extended from its checkpoints gives the
 # same summary as one run straight through (bit-identical trajectories and observables);
 # --summary-only summarises the finished points of a larger plan and runs none; an axis
-# (sweep.axes) over drive.amplitude runs each point with its value, one branch per value.
+# (sweep.axes) over drive.amplitude runs each point with its value, one branch per value; a
+# continuation sweep (sweep.continuation) starts each point from its neighbour's end.
 set -eu
 bin=$1
 src=$2
@@ -51,9 +52,30 @@ cp -r "$d/full" "$d/more"
 # an axis over drive.amplitude: twice the points, each run with its own A, one branch each
 "$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/axes" --set 'sweep.axes=["drive.amplitude = [0.1, 0.2]"]' \
   --json >"$d/axes.json" 2>/dev/null
+# a continuation sweep, both ways: each point after the first of its chain starts from its
+# neighbour's final state, with the shorter transient; started again, it skips every point
+cont=(--set 'sweep.continuation="both"' --set sweep.continued_transient=0.5)
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/cont" "${cont[@]}" --json >"$d/cont.json" 2>/dev/null
+"$bin" granular sweep "$src/configs/sweeps/tiny.toml" --out "$d/cont" "${cont[@]}" --json >"$d/cont2.json" 2>/dev/null
 /usr/bin/python3 - "$d" <<'PY'
-import json, sys, csv
+import json, sys, csv, h5py, os
 d = sys.argv[1]
+c = json.load(open(f"{d}/cont.json"))
+# tiny.toml: omega 30 and 40, observe.transient = 2: one continued point per chain
+assert c["continuation"] == {"direction": "both", "chains": 2, "continued_points": 2, "transient_fresh": 2.0,
+                             "transient_continued": 0.5, "time_units_saved": 3.0}, c["continuation"]
+assert set(c["transitions"]) == {"ebc up", "ebc down"}, c["transitions"].keys()
+for name, prev in (("ebc_up_w40.0000_s0", "ebc_up_w30.0000_s0"), ("ebc_down_w30.0000_s0", "ebc_down_w40.0000_s0")):
+    with h5py.File(f"{d}/cont/{name}/RUN.h5", "r") as f:
+        assert f.attrs["started_from"] == os.path.realpath(f"{d}/cont/{prev}/RUN.h5"), (f.attrs["started_from"], prev)
+        assert "transient = 0.5" in f["scene"][()].decode(), name
+    r = json.load(open(f"{d}/cont/{name}/result.json"))
+    assert r["started_from"] == prev and r["branch"] == "ebc " + name.split("_")[1], r
+for name in ("ebc_up_w30.0000_s0", "ebc_down_w40.0000_s0"):
+    with h5py.File(f"{d}/cont/{name}/RUN.h5", "r") as f:
+        assert "started_from" not in f.attrs, name
+c2 = json.load(open(f"{d}/cont2.json"))
+assert c2["run_here"] == 0 and c2["skipped_here"] == 4, c2
 # sweep.axes: the amplitude each point's run recorded (its analysis reads the run's stored
 # scene) is its axis value, the summary carries the axis as a column, and each branch's
 # transition line has its own A

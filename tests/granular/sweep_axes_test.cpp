@@ -18,17 +18,14 @@
 #include "granular/scene_schema.hpp"
 #include "granular/sweep/summary.hpp"
 #include "granular/sweep/sweep_plan.hpp"
+#include "tests/granular/plan_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace lf::granular::sweep;
 
 namespace {
 fs::path write_plan(const std::string& name, const std::string& body) {
-  const fs::path dir = fs::temp_directory_path() / "lf_sweep_axes_test";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << "[sweep]\nscene = \"" LF_SOURCE_DIR "/configs/granular/narrow_ebc.toml\"\n" << body;
-  return p;
+  return lf::test::write_plan("lf_sweep_axes_test", name, body);
 }
 
 std::string refusal(const std::string& axes, const std::string& extra = "") {
