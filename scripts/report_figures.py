@@ -59,7 +59,16 @@ def fig_convection(d, outdir, written):
         wmin = min(np.nanmin(col(s, "omega")) for s in sw)
         wmax = max(np.nanmax(col(s, "omega")) for s in sw)
         w = np.linspace(wmin, wmax, 100)
-        ax.plot(w, d["drive"]["A"] * w, color="0.6", lw=4, alpha=0.6, label=r"$A\omega$")
+        # one A omega line per drive amplitude among the sweeps (a sweep with an amplitude axis
+        # has a branch per A; its rows carry their A), the report's drive.A where they carry none
+        amps = []
+        for s in sw:
+            a = col(s, "amplitude")
+            a = a[np.isfinite(a)] if a is not None else []
+            amps.append(float(a[0]) if len(a) else d["drive"]["A"])
+        for k, a in enumerate(sorted(set(amps))):
+            ax.plot(w, a * w, color="0.6", lw=4, alpha=0.6 - 0.2 * (k % 2),
+                    label=r"$A\omega$" + (f" (A = {a:g})" if len(set(amps)) > 1 else ""))
         for i, s in enumerate(sw):
             c = f"C{i}"
             errorbar(ax, col(s, "omega"), col(s, "C_mean"), col(s, "C_err"),
