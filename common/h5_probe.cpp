@@ -163,36 +163,75 @@ struct Walk {
     if (t >= 0) H5Tclose(t);
   }
 
+  // The links of group `g` (named `where`), each object once (by its address), to a depth of
+  // kMaxDepth and at most kMaxLinks links per group (a damaged count is not a reason to spin).
+  static constexpr int kMaxDepth = 64;
+  static constexpr hsize_t kMaxLinks = hsize_t{1} << 20;
+  std::vector<haddr_t> seen;
+  std::vector<std::string>* names = nullptr;  // for tests: the objects whose links it follows, in order
+
+  void group(hid_t g, const std::string& where, int depth) {
+    H5G_info_t info;
+    if (depth > kMaxDepth || H5Gget_info(g, &info) < 0) return;
+    const hsize_t n = std::min(info.nlinks, kMaxLinks);
+    for (hsize_t i = 0; i < n; ++i) {
+      const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_NATIVE, i, nullptr, 0, H5P_DEFAULT);
+      if (len <= 0 || len > 65535) continue;
+      std::string name(static_cast<std::size_t>(len) + 1, '\0');
+      if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_NATIVE, i, name.data(), name.size(), H5P_DEFAULT) < 0)
+        continue;
+      name.resize(static_cast<std::size_t>(len));
+      H5L_info_t link;
+      if (H5Lget_info(g, name.c_str(), &link, H5P_DEFAULT) < 0 || link.type != H5L_TYPE_HARD) continue;
+      if (std::find(seen.begin(), seen.end(), link.u.address) != seen.end()) continue;
+      seen.push_back(link.u.address);
+      const std::string full = where + "/" + name;
+      if (names) names->push_back(full);
+      const hid_t o = H5Oopen(g, name.c_str(), H5P_DEFAULT);
+      if (o < 0) continue;
+      H5O_info_t oi;
+      if (H5Oget_info2(o, &oi, H5O_INFO_BASIC) >= 0) {
+        attributes(o, full);
+        if (oi.type == H5O_TYPE_DATASET) dataset(o, full);
+        if (oi.type == H5O_TYPE_GROUP) group(o, full, depth + 1);
+      }
+      H5Oclose(o);
+    }
+  }
+
   void all() {
     file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file < 0) return;  // not HDF5: the caller's own open says so
     const hid_t root = H5Oopen(file, "/", H5P_DEFAULT);
-    if (root >= 0) {
-      attributes(root, "/");
-      H5Oclose(root);
-    }
-    H5Ovisit2(
-        file, H5_INDEX_NAME, H5_ITER_NATIVE,
-        [](hid_t loc, const char* name, const H5O_info_t* info, void* data) -> herr_t {
-          auto* w = static_cast<Walk*>(data);
-          if (std::strcmp(name, ".") == 0) return 0;
-          const std::string full = std::string("/") + name;
-          const hid_t o = H5Oopen(loc, name, H5P_DEFAULT);
-          if (o < 0) return 0;
-          w->attributes(o, full);
-          if (info->type == H5O_TYPE_DATASET) w->dataset(o, full);
-          if (info->type == H5O_TYPE_GROUP) {
-            H5G_info_t g;
-            (void)H5Gget_info(o, &g);
-          }
-          H5Oclose(o);
-          return 0;
-        },
-        this, H5O_INFO_BASIC);
+    if (root >= 0) attributes(root, "/");
+    // Every group by the index of its links, one link at a time, not by H5Ovisit: H5Ovisit
+    // stops at the first object it cannot decode, and the objects after it were left to the
+    // parent, which reaches them by name (the fuzzer's 1 TiB object header: the visit of
+    // that file fails after 127 objects, "message not aligned", before /fields, where the
+    // parent's H5Dopen2 of /fields/window_samples asked malloc for 2^40 bytes). A link that
+    // fails is passed over, and the walk goes on with the next.
+    if (root >= 0) group(root, "", 0);
+    if (root >= 0) H5Oclose(root);
     H5Fclose(file);
     file = -1;
   }
 };
+
+}  // namespace
+
+std::vector<std::string> probe_walk_names(const std::filesystem::path& path) {
+  std::map<std::string, std::string> refused;
+  std::vector<std::string> names;
+  Walk w;
+  w.path = path;
+  w.refused = &refused;
+  w.names = &names;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  w.all();
+  return names;
+}
+
+namespace {
 
 // The child's report, one line per refused dataset: its name, a tab, the message.
 [[noreturn]] void child(const std::filesystem::path& path, int out) {

@@ -12,7 +12,8 @@
 //
 // probe_in_child starts a child process (a fork in a process of one thread; else a fresh copy
 // of this program, since a fork of a threaded one could inherit libhdf5's lock held by another
-// thread). The child opens the file, visits every object and link, opens every
+// thread). The child opens the file, visits every object and link (group by group, one link at
+// a time, going past a link libhdf5 cannot follow), opens every
 // dataset (its type, shape, filters and chunk records) and reads every attribute and every
 // dataset of up to kProbeReadBytes, then exits. (It did all this twice, with a close and a
 // reopen between, while a crash at a third open was taken for a use-after-free of a closed
@@ -35,6 +36,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace lf {
 
@@ -50,5 +52,10 @@ struct ProbeResult {
 // Throws InputError as above; returns when the child finished (with nothing refused when the
 // file is not one libhdf5 opens: the caller's own open says so).
 ProbeResult probe_in_child(const std::filesystem::path& path);
+
+// For tests: the objects the child's walk opens (or tries to: a link is followed whether or not
+// its object then opens), in order ("/group/dataset"), walked in THIS process (so only for
+// files that do not crash libhdf5).
+std::vector<std::string> probe_walk_names(const std::filesystem::path& path);
 
 }  // namespace lf

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <future>
 #include <thread>
@@ -150,4 +151,54 @@ TEST(H5Probe, ThreadedProcessProbesInAFreshProcess) {
   done.set_value();
   other.join();
   fs::remove(intact);
+}
+
+// libhdf5's H5Ovisit stops at the first object it cannot decode. On the fuzzer's 1 TiB
+// object-header input it stops ("message not aligned") before /fields, so a probe that walked
+// with it never reached /fields/window_samples, whose header the parent then read (and, under
+// ASan, asked malloc for 2^40 bytes). The probe's walk goes link by link and reaches it.
+TEST(H5Probe, TheWalkGoesPastAnObjectThatStopsH5Ovisit) {
+  const fs::path f = kRegressions / "h5-object-header-1tib-asan-malloc.h5";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::vector<std::string> visited;
+  const hid_t file = H5Fopen(f.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const herr_t r = H5Ovisit2(
+      file, H5_INDEX_NAME, H5_ITER_NATIVE,
+      [](hid_t, const char* name, const H5O_info_t*, void* data) -> herr_t {
+        static_cast<std::vector<std::string>*>(data)->push_back(name);
+        return 0;
+      },
+      &visited, H5O_INFO_BASIC);
+  H5Fclose(file);
+  EXPECT_LT(r, 0);  // libhdf5's visit fails on this file...
+  EXPECT_EQ(std::count(visited.begin(), visited.end(), "fields/window_samples"), 0);  // ...before /fields
+  const auto walked = lf::probe_walk_names(f);
+  EXPECT_NE(std::find(walked.begin(), walked.end(), "/fields/window_samples"), walked.end());
+  EXPECT_GT(walked.size(), visited.size());
+  // an intact file: the walk and H5Ovisit see the same objects
+  const fs::path ok = fs::temp_directory_path() / ("lf_probe_walk_" + std::to_string(::getpid()) + ".h5");
+  {
+    lf::H5Writer w(ok);
+    w.dimension("n", 3);
+    w.dataset("/a/b/x", std::vector<double>{1, 2, 3}, {"/n"}, "1", "x");
+    w.dataset("/c", std::vector<double>{4, 5, 6}, {"/n"}, "1", "c");
+    w.commit();
+  }
+  std::vector<std::string> all;
+  const hid_t g = H5Fopen(ok.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(H5Ovisit2(
+                g, H5_INDEX_NAME, H5_ITER_NATIVE,
+                [](hid_t, const char* name, const H5O_info_t*, void* data) -> herr_t {
+                  if (std::string(name) != ".") static_cast<std::vector<std::string>*>(data)->push_back("/" + std::string(name));
+                  return 0;
+                },
+                &all, H5O_INFO_BASIC),
+            0);
+  H5Fclose(g);
+  auto mine = lf::probe_walk_names(ok);
+  std::sort(all.begin(), all.end());
+  std::sort(mine.begin(), mine.end());
+  EXPECT_EQ(mine, all);
+  fs::remove(ok);
 }
