@@ -89,6 +89,11 @@ AxisValue value_of(const KeySpec& spec, const toml::node& n, const std::string& 
     case KeyType::Choice: {
       if (!n.is_string()) throw wrong("strings");
       const auto x = *n.value<std::string>();
+      // the value is a cell of summary.csv, which quotes nothing
+      if (x.find_first_of(",\"\n\r") != std::string::npos)
+        throw InputError(fmt::format("{}: {} = {}: an axis value may not hold a comma, a quote or a line break "
+                                     "(it is a cell of summary.csv)",
+                                     where, spec.key, quoted(x)));
       v.literal = quoted(x);
       v.text = safe(x);
       v.value = x;

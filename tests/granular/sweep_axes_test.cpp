@@ -138,6 +138,8 @@ TEST(SweepAxes, BadAxesAreRefusedNamingTheEntryAndTheKey) {
   EXPECT_TRUE(has(m, "also in sweep.set")) << m;
   // the file is named in every message
   EXPECT_TRUE(has(m, (fs::temp_directory_path() / "lf_sweep_axes_test" / "bad.toml").string())) << m;
+  m = refusal(R"("observe.xyz_file = [\"a,b.xyz\"]")");
+  EXPECT_TRUE(has(m, "may not hold a comma")) << m;
   // a point's directory name must fit the file system's 255 bytes
   m = refusal("\"particles.restitution = [0.9]\", \"observe.xyz_file = [\\\"" + std::string(300, 'f') + "\\\"]\"");
   EXPECT_TRUE(has(m, "bytes long, more than the limit of 240")) << m;
