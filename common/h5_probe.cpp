@@ -7,13 +7,16 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <cstring>
 #include <mutex>
@@ -233,6 +236,30 @@ std::vector<std::string> probe_walk_names(const std::filesystem::path& path) {
 
 namespace {
 
+// A damaged size in the file can make libhdf5 allocate and fill gigabytes before it fails
+// or finishes: a variable-length string attribute whose stored base type claims ~2^27 bytes
+// per character made H5T__conv_vlen size its buffer at 6.8 GB for a 51-byte string, and the
+// child spent 20-30 s and 6.7 GB on it (tests/fuzz/regressions/h5/h5-vlen-base-size-6gb.h5).
+// The child reads at most kProbeReadBytes of values at a time, so it runs under an address
+// space of what it inherited plus kChildHeadroom: such an allocation fails at once and libhdf5
+// returns an error, as it does when malloc fails. Not under a sanitizer, whose shadow memory
+// reserves terabytes of address space (there the sanitizer's own allocator limits apply).
+constexpr std::uint64_t kChildHeadroom = std::uint64_t{1} << 30;
+void limit_address_space() {
+  if (__sanitizer_set_death_callback) return;  // a sanitizer's runtime is linked in
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  if (!(statm >> pages)) return;
+  const long page = sysconf(_SC_PAGESIZE);
+  if (page <= 0) return;
+  const rlim_t limit = static_cast<rlim_t>(pages * static_cast<std::uint64_t>(page) + kChildHeadroom);
+  struct rlimit r;
+  if (getrlimit(RLIMIT_AS, &r) == 0 && (r.rlim_cur == RLIM_INFINITY || r.rlim_cur > limit)) {
+    r.rlim_cur = limit;
+    (void)setrlimit(RLIMIT_AS, &r);
+  }
+}
+
 // The child's report, one line per refused dataset: its name, a tab, the message.
 [[noreturn]] void child(const std::filesystem::path& path, int out) {
   // The parent's handlers are not the child's: a checkpoint on SIGINT, and a sanitizer's or
@@ -250,6 +277,7 @@ namespace {
   // an intercepted memcpy) would also run libFuzzer's death callback, which writes the parent's
   // input out as a crash: the child's death is the answer, not a finding.
   if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
+  limit_address_space();
   int status = 0;
   std::map<std::string, std::string> refused;
   try {

@@ -15,7 +15,9 @@
 // thread). The child opens the file, visits every object and link (group by group, one link at
 // a time, going past a link libhdf5 cannot follow), opens every
 // dataset (its type, shape, filters and chunk records) and reads every attribute and every
-// dataset of up to kProbeReadBytes, then exits. (It did all this twice, with a close and a
+// dataset of up to kProbeReadBytes, then exits. It runs under an address-space limit (what it
+// inherited plus 1 GiB; not under a sanitizer), so a damaged size that makes libhdf5 allocate
+// gigabytes fails at once there. (It did all this twice, with a close and a
 // reopen between, while a crash at a third open was taken for a use-after-free of a closed
 // file's state; that crash was the unchecked heap index above, and one pass takes a third less
 // time: 0.108 s against 0.159 s for a 393 MB run file.) It reads nothing that this program's own checks refuse

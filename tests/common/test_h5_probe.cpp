@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <future>
 #include <thread>
@@ -201,4 +202,22 @@ TEST(H5Probe, TheWalkGoesPastAnObjectThatStopsH5Ovisit) {
   std::sort(mine.begin(), mine.end());
   EXPECT_EQ(mine, all);
   fs::remove(ok);
+}
+
+extern "C" void __sanitizer_set_death_callback(void (*)(void)) __attribute__((weak));
+
+// A damaged size field can make libhdf5 allocate gigabytes: on the fuzzer's input a 51-byte
+// variable-length string attribute (/checkpoint_previous/event_count's long_name) whose stored
+// base type claims ~2^27 bytes per character made H5T__conv_vlen ask for 6.8 GB, and the
+// probe's child spent 20-30 s and 6.7 GB on it. The child now runs under an address-space
+// limit (what it inherited plus 1 GiB), so that allocation fails at once. Not under a
+// sanitizer (its shadow memory needs terabytes of address space; make test-asan caps
+// allocations with max_allocation_size_mb instead), so not checked there.
+TEST(H5Probe, AGiantAllocationInTheChildFailsAtOnce) {
+  if (__sanitizer_set_death_callback) GTEST_SKIP() << "under a sanitizer the child's address space is not limited";
+  const fs::path f = kRegressions / "h5-vlen-base-size-6gb.h5";
+  const auto t0 = std::chrono::steady_clock::now();
+  (void)lf::probe_in_child(f);  // libhdf5 fails that read in the child; the walk goes on
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 10.0) << "the probe took " << s << " s (20-30 s without the limit)";
 }

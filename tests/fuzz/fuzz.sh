@@ -21,7 +21,7 @@ for t in scene fit_csv plans h5; do
   # allocator_may_return_null: a malloc of an impossible size (libhdf5, a size read from a damaged
   # file) fails as glibc's does, and libhdf5 refuses the file; operator new still reports
   # (tests/fuzz/regressions/h5/h5-object-header-1tib-asan-malloc.h5)
-  (cd "$L" && ASAN_OPTIONS=allocator_may_return_null=1 LSAN_OPTIONS=suppressions=$SRC/tests/fuzz/lsan.supp "$B/bin/fuzz_$t" -runs="$RUNS" -max_len=$max_len \
+  (cd "$L" && ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=4096 LSAN_OPTIONS=suppressions=$SRC/tests/fuzz/lsan.supp "$B/bin/fuzz_$t" -runs="$RUNS" -max_len=$max_len \
      -rss_limit_mb=0 -malloc_limit_mb=4096 -timeout=60 -print_final_stats=1 \
      -artifact_prefix="$L/crash-$t-" "$B/corpus/$t" "$SRC/tests/fuzz/regressions/$t") > "$L/$t.log" 2>&1
   rc=$?
