@@ -241,8 +241,8 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
     } else {
       std::vector<double> v;
       for (const auto& r : rows) {
-        const std::string c = axis_cell(r, k);
-        v.push_back(c == "nan" ? kNaN : std::stod(c));
+        const auto* x = axis_value(r, k);
+        v.push_back(!x ? kNaN : x->is_boolean() ? (x->get<bool>() ? 1.0 : 0.0) : x->get<double>());
       }
       h.dataset("/axes/" + k, v, {"/point"}, granular_schema().find(k) ? granular_schema().find(k)->unit : "", desc);
     }

@@ -224,6 +224,7 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
           });
           for (std::size_t j = 0; j < idx.size(); ++j) {
             p.points[idx[j]].chain = p.chains;
+            p.points[idx[j]].step = j;
             if (j > 0) p.points[idx[j]].start_from = p.points[idx[j - 1]].name;
           }
           ++p.chains;

@@ -68,6 +68,7 @@ struct Point {
   std::string direction;   // "up" or "down" in a continuation sweep, else empty
   std::string start_from;  // the point whose final state this one starts from (empty: run.init)
   std::size_t chain = 0;   // the points of one chain run in order (a plain sweep: one point each)
+  std::size_t step = 0;    // this point's place in its chain (0: the first, which starts from run.init)
   double omega = 0;
   int seed_index = 0;
   std::uint64_t seed = 0;

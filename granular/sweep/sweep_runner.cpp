@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <set>
 #include <sstream>
 #include <thread>
 
@@ -164,18 +163,8 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
   std::vector<std::vector<const Point*>> mine;
   for (auto& [c, pts] : by_chain) {
     // in the chain's order: each point after the one it starts from
-    std::vector<const Point*> ordered;
-    std::set<std::string> placed;
-    while (ordered.size() < pts.size()) {
-      const std::size_t before = ordered.size();
-      for (const Point* q : pts)
-        if (!placed.count(q->name) && (q->start_from.empty() || placed.count(q->start_from))) {
-          ordered.push_back(q);
-          placed.insert(q->name);
-        }
-      if (ordered.size() == before) throw std::logic_error("sweep: a chain whose start is not in it");
-    }
-    mine.push_back(std::move(ordered));
+    std::sort(pts.begin(), pts.end(), [](const Point* a, const Point* b) { return a->step < b->step; });
+    mine.push_back(std::move(pts));
   }
   int workers = opt.workers > 0 ? opt.workers : plan.workers;
   if (workers <= 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
