@@ -83,6 +83,9 @@ lf_library(lf_langevin continuum/langevin lf_common lf_stationary Eigen3::Eigen)
 lf_library(lf_granular granular lf_common PkgConfig::FFTW3 GSL::gsl Eigen3::Eigen)
 # The report (fitting/report) reads each producer's files through that producer's reader.
 lf_library(lf_fitting fitting lf_common lf_stationary lf_granular lf_langevin lf_sh GSL::gsl Eigen3::Eigen)
+# The paper pipeline sits above everything: granular sweeps, continuum runs, fits, report.
+# Nothing below includes it.
+lf_library(lf_pipeline pipeline lf_granular lf_langevin lf_sh lf_fitting)
 
 # The one program.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
@@ -90,7 +93,7 @@ add_executable(leidenfrost ${app_srcs})
 add_dependencies(leidenfrost lf_git_revision)
 target_compile_options(leidenfrost PRIVATE ${LF_WARNINGS})
 target_link_libraries(leidenfrost PRIVATE lf_common lf_stationary lf_sh lf_langevin
-  lf_granular lf_fitting CLI11::CLI11)
+  lf_granular lf_fitting lf_pipeline CLI11::CLI11)
 if(MPI_CXX_FOUND)
   target_link_libraries(leidenfrost PRIVATE MPI::MPI_CXX)
   target_compile_definitions(leidenfrost PRIVATE LF_HAVE_MPI=1)

@@ -44,6 +44,7 @@ void register_continuum_amplitude(CLI::App& continuum);
 void register_continuum_ps(CLI::App& continuum);
 void register_fit(CLI::App& app);
 void register_compare(CLI::App& app);
+void register_paper(CLI::App& app);
 void register_scenes(CLI::App& app);
 
 }  // namespace lf::app

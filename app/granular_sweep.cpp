@@ -8,11 +8,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#ifdef LF_HAVE_MPI
-#include <mpi.h>
-#endif
-
 #include "app/commands.hpp"
+#include "app/mpi_ranks.hpp"
 #include "common/error.hpp"
 #include "granular/sweep/sweep_runner.hpp"
 
@@ -28,12 +25,6 @@ struct SweepCliOptions {
   bool dry_run = false;
   bool summary_only = false;
 };
-
-int local_ranks() {
-  for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"})
-    if (const char* s = std::getenv(v)) return std::max(1, std::atoi(s));
-  return 1;
-}
 
 void sweep(const SweepCliOptions& o) {
   granular::sweep::Plan plan = granular::sweep::load_plan(o.file, o.common.sets);
@@ -76,19 +67,12 @@ void sweep(const SweepCliOptions& o) {
   so.workers = o.workers;
   so.quiet = o.common.quiet;
   so.summary_only = o.summary_only;
-#ifdef LF_HAVE_MPI
-  // app/main.cpp initialises MPI when launched by mpirun (and finalises it).
-  int mpi_on = 0;
-  MPI_Initialized(&mpi_on);
-  if (mpi_on) {
-    MPI_Comm_rank(MPI_COMM_WORLD, &so.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &so.ranks);
-    so.barrier = [] { MPI_Barrier(MPI_COMM_WORLD); };
-    // ranks sharing a machine share its cores
-    if (so.workers == 0 && plan.workers == 0)
-      so.workers = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / local_ranks());
-  }
-#endif
+  // app/main.cpp initialises MPI when launched by mpirun (and finalises it)
+  const MpiRanks mr = mpi_ranks();
+  so.rank = mr.rank;
+  so.ranks = mr.ranks;
+  so.barrier = mr.barrier;
+  if (so.workers == 0 && plan.workers == 0) so.workers = mr.default_workers;
   const granular::sweep::SweepOutcome res = granular::sweep::run_sweep(plan, so);
   if (res.interrupted)
     throw RunError(fmt::format("sweep interrupted; the points' checkpoints are in {}; run the same command "

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
 
   app::register_fit(app);
   app::register_compare(app);
+  app::register_paper(app);
   app::register_scenes(app);
 
   int status = 0;

@@ -5,6 +5,7 @@
 #include "fitting/report/scene_schema.hpp"
 #include "granular/scene_schema.hpp"
 #include "granular/sweep/sweep_plan.hpp"
+#include "pipeline/plan_schema.hpp"
 
 namespace lf::app {
 
@@ -15,6 +16,7 @@ const std::vector<std::pair<std::string, const SceneSchema*>>& scene_schemas() {
       {"amplitude", &langevin::scene_schema()},
       {"sweep", &granular::sweep::sweep_schema()},
       {"report", &fitting::report::report_schema()},
+      {"paper", &pipeline::paper_plan_schema()},
   };
   return all;
 }

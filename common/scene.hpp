@@ -105,6 +105,11 @@ class Scene {
   std::map<std::string, bool> given_;
 };
 
+// A TOML float literal (33 -> "33.0"), exact to the last bit: for building --set overrides.
+std::string toml_real(double x);
+// A TOML basic string literal (quoted, escaped): for building --set overrides.
+std::string toml_string(const std::string& s);
+
 // Nearest key by edit distance, for "did you mean" messages.
 std::string nearest_key(const std::string& key, const std::vector<std::string>& candidates);
 

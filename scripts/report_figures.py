@@ -5,7 +5,9 @@ Usage: /usr/bin/python3 scripts/report_figures.py REPORT_DATA.json OUTDIR
 
 Reads the data `leidenfrost compare` gathered (every curve, fit and histogram is computed
 there, in C++; this script only draws) and writes one PNG per figure that has data into
-OUTDIR: C_omega, C_star, tau_v, S_k, k_c, S_m, A_c, P_s. Prints the names it wrote, one a
+OUTDIR: C_omega, C_star, tau_v, S_k, k_c, S_m, A_c, P_s, and from the particles' own files
+(report_figures_particles.py, beside this script) fields, F_v, spacetime, lambda_Sigma and
+convergence. Prints the names it wrote, one a
 line. Needs Debian's python3-matplotlib (and numpy); exits 3 with a message if missing.
 """
 import json
@@ -290,6 +292,11 @@ def main():
     written = []
     for fn in (fig_convection, fig_tau, fig_structure, fig_amplitude, fig_ps):
         fn(d, outdir, written)
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import report_figures_particles
+
+    for fn in report_figures_particles.ALL:
+        fn(d, lambda fig, name: save(fig, outdir, name, written))
     print("\n".join(written))
     return 0
 

@@ -31,7 +31,8 @@ lf_test_suite(granular granular lf_granular)
 lf_test_suite(fitting fitting lf_fitting)
 lf_test_suite(observables observables lf_granular)
 lf_test_suite(contract contract lf_granular lf_fitting)
-lf_test_suite(configs configs lf_granular lf_fitting lf_sh lf_langevin)
+lf_test_suite(configs configs lf_granular lf_fitting lf_sh lf_langevin lf_pipeline)
+lf_test_suite(pipeline pipeline lf_pipeline)
 lf_test_suite(fft fft lf_sh lf_granular)
 
 # Command-line tests: the program itself, its exit codes and its files.

@@ -129,6 +129,28 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
         add("n_c", 2 * lx / lam, 2 * lx * lam_err / (lam * lam), "n_c = 2 l_x / lambda_c");
     }
   }
+  // lambda_c(Sigma): the paper states a linear growth in the wide box ("lambda_c scales
+  // linearly with the shaking strength Sigma ... The inset of Fig. fig:komega shows
+  // lambda_c(Sigma) for the wide container and confirms that this is indeed the case") but no
+  // slope: the row's verdict is whether the fitted slope is positive by two errors.
+  if (d.contains("lambda_sigma"))
+    for (const auto& e : d["lambda_sigma"]) {
+      const double lx = num(e, "lx");
+      const std::string box = std::isfinite(lx) ? paper_box(lx) : box_fallback;
+      const std::string label = e.value("sweep", "") + " [" + e.value("branch", "") + "]";
+      const json& f = e["fit"];
+      json x = row("d lambda_c / d Sigma", box.empty() ? fmt::format("l_x = {}", lx) : box, e.value("branch", ""),
+                   label, kNaN, kNaN, num(f, "b"), num(f, "b_err"),
+                   f.contains("error") ? f["error"].get<std::string>()
+                                       : fmt::format("lambda_c = 1/k_c against Sigma = A^2 omega^2 over the {} points "
+                                                     "above threshold; verdict: the slope is positive by two errors "
+                                                     "(the paper gives a linear growth, no number)",
+                                                     num(f, "n")));
+      x["paper"] = "grows linearly";
+      const double b = num(f, "b"), be = num(f, "b_err");
+      x["agrees"] = !(std::isfinite(b) && std::isfinite(be)) ? "not judged" : (b - 2 * be > 0 ? "yes" : "no");
+      rows.push_back(x);
+    }
   // the orderings: omega_c(PBC) = omega_c(EBC), and DBC earlier by 0.5 +- 0.14 (narrow)
   for (const auto& [box, by] : wc) {
     if (by.count("ebc") && by.count("pbc")) {

@@ -6,9 +6,13 @@
 
 #include <fmt/format.h>
 
+#include "fitting/report/html_page.hpp"
+#include "fitting/report/html_particles.hpp"
+
 namespace lf::fitting::report {
 
 using nlohmann::json;
+using namespace page;
 
 std::string base64(const std::string& in) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -43,74 +47,6 @@ std::string html_escape(const std::string& s) {
   return o;
 }
 
-namespace {
-
-std::string num(const json& v, const char* f = "{:.4g}") {
-  if (!v.is_number()) return "&ndash;";
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) return "&ndash;";
-  return fmt::format(fmt::runtime(f), x);
-}
-
-// A long input path in a table cell: its last component, the whole path on hover.
-std::string short_input(const std::string& path) {
-  const auto k = path.rfind('/');
-  if (k == std::string::npos) return html_escape(path);
-  return "<span title=\"" + html_escape(path) + "\">" + html_escape(path.substr(k + 1)) + "</span>";
-}
-
-std::string pm(const json& obj, const std::string& key) {
-  if (!obj.contains(key)) return "&ndash;";
-  std::string s = num(obj[key]);
-  if (obj.contains(key + "_err")) s += " &plusmn; " + num(obj[key + "_err"], "{:.2g}");
-  return s;
-}
-
-class Page {
- public:
-  void h2(const std::string& id, const std::string& t) {
-    o_ << "<h2 id=\"" << id << "\">" << html_escape(t) << "</h2>\n";
-  }
-  void p(const std::string& html) { o_ << "<p>" << html << "</p>\n"; }
-  void missing(const std::string& t) { o_ << "<p class=\"missing\">" << html_escape(t) << "</p>\n"; }
-  void figure(const std::map<std::string, std::string>& figs, const std::string& name,
-              const std::string& caption) {
-    auto it = figs.find(name);
-    if (it == figs.end()) return;
-    o_ << "<figure><img alt=\"" << html_escape(name) << "\" src=\"data:image/png;base64,"
-       << base64(it->second) << "\"><figcaption>" << caption << "</figcaption></figure>\n";
-  }
-  void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
-    o_ << "<table><tr>";
-    for (const auto& h : head) o_ << "<th>" << h << "</th>";
-    o_ << "</tr>\n";
-    for (const auto& r : rows) {
-      o_ << "<tr>";
-      for (const auto& c : r) o_ << "<td>" << c << "</td>";
-      o_ << "</tr>\n";
-    }
-    o_ << "</table>\n";
-  }
-  void raw(const std::string& s) { o_ << s; }
-  std::string str() const { return o_.str(); }
-
- private:
-  std::ostringstream o_;
-};
-
-bool any_sweep_has(const json& d, const std::string& c) {
-  for (const auto& s : d["sweeps"])
-    if (s["columns"].contains(c)) return true;
-  return false;
-}
-
-void missing_list(Page& pg, const json& d, const std::string& key) {
-  if (!d["missing"].contains(key)) return;
-  for (const auto& m : d["missing"][key]) pg.missing(m.get<std::string>());
-}
-
-}  // namespace
-
 std::string render_html(const json& d, const std::map<std::string, std::string>& figs) {
   Page pg;
   const std::string title = d.value("title", "report");
@@ -128,11 +64,14 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
                    html_escape(prov.value("start_time", "")), html_escape(prov.value("version", "")),
                    html_escape(prov.value("git_revision", "")),
                    html_escape(d.value("report_file", ""))));
-  pg.raw("<p>Sections: <a href=\"#convection\">convection intensity</a> &middot; <a "
+  if (!d.value("note", "").empty()) pg.p("<b>" + html_escape(d["note"].get<std::string>()) + "</b>");
+  pg.raw("<p>Sections: <a href=\"#fields\">fields</a> &middot; <a href=\"#convection\">convection intensity</a> &middot; <a "
          "href=\"#tau\">correlation time</a> &middot; <a href=\"#structure\">structure "
          "factor</a> &middot; <a href=\"#amplitude\">critical amplitude</a> &middot; <a "
          "href=\"#ps\">P<sub>s</sub>(|a|)</a> &middot; <a href=\"#fidelity\">fidelity to the paper</a> &middot; "
+         "<a href=\"#spacetime\">n(x,t)</a> &middot; <a href=\"#convergence\">speed against accuracy</a> &middot; "
          "<a href=\"#cost\">cost</a></p>\n");
+  fields_section(pg, d, figs);
 
   // --- convection intensity
   pg.h2("convection", "Convection intensity");
@@ -165,6 +104,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
                       num(t.value("n", json())), num(d["paper"]["xi"]) + " &plusmn; 0.02"});
     pg.table({"sweep", "&xi;", "points", "paper (narrow)"}, rows);
   }
+  correlation_figure(pg, d, figs);
 
   // --- structure factor
   pg.h2("structure", "Static structure factor");
@@ -178,6 +118,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
   else pg.missing("No input: no sweep summary with a k_c column.");
   if (any_sweep_has(d, "S_m")) pg.figure(figs, "S_m", "S<sub>m</sub> = max S(k) against &epsilon;.");
   else pg.missing("No input: no sweep summary with an S_m column.");
+  width_sections(pg, d, figs);
 
   // --- amplitude fits
   pg.h2("amplitude", "Critical amplitude and the noise intensity");
@@ -326,8 +267,11 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
     pg.table({"quantity", "box", "boundary", "sweep", "paper", "ours", "agrees?", "note"}, rows);
   }
 
+  convergence_section(pg, d, figs);
+
   // --- cost
   pg.h2("cost", "Cost of each input");
+  pipeline_cost_section(pg, d);
   if (d["costs"].empty()) {
     pg.missing("No input files, so no costs.");
   } else {

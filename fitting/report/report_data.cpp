@@ -23,6 +23,7 @@
 #include "fitting/fit_summary.hpp"
 #include "fitting/power_law.hpp"
 #include "fitting/report/fidelity.hpp"
+#include "fitting/report/particle_data.hpp"
 #include "fitting/report/ps_compare.hpp"
 #include "fitting/samples.hpp"
 #include "granular/analysis/analysis_file.hpp"
@@ -528,6 +529,8 @@ json gather_report_data(const Scene& sc) {
   gather_sweeps(sc, out);
   gather_structure(sc, out);
   gather_ps(sc, out);
+  gather_particle_data(sc, out);
+  out["note"] = sc.str("report.note");
   out["fidelity"] = fidelity_table(out, sc.str("paper.box"));
   out["fidelity_rule"] = rule_text();
   return out;

@@ -17,6 +17,7 @@ const SceneSchema& report_schema() {
              "Python with matplotlib (Debian's python3-matplotlib) that draws the figures");
     s.string("report.script", "",
              "figure script; empty: scripts/report_figures.py found next to the program");
+    s.string("report.note", "", "a line the page shows under its title (e.g. that the runs are short)");
     // Inputs (any list may be empty: its sections then say so).
     s.string_list("inputs.sweeps", {}, {},
                   "granular sweep summaries (CSV or HDF5, one row per sweep point: omega, eps, "
@@ -30,6 +31,17 @@ const SceneSchema& report_schema() {
                   "Langevin amplitude-equation outputs (HDF5: hist_edges, hist_density)");
     s.string_list("inputs.sh", {}, {},
                   "stochastic Swift-Hohenberg outputs (HDF5: a histogram of the modulus of a)");
+    s.string_list("inputs.fields", {}, {},
+                  "granular run files (RUN.h5) whose time-averaged fields n, T, v are drawn (the paper's Fig. "
+                  "fig:2dfields: Leidenfrost and convective)");
+    s.string_list("inputs.autocorrelation", {}, {},
+                  "granular analysis files (RUN.analysis.h5) whose F_v(tau) is drawn (Fig. fig:Correlation)");
+    s.string_list("inputs.spacetime", {}, {},
+                  "granular run files (RUN.h5) whose n(x,t) is drawn, one per box width (Fig. "
+                  "fig:spatiotemporal)");
+    s.real("report.spacetime_span", 200.0, 1.0, 1e9, "sqrt(d/g)", "time span of each n(x,t) drawn (its last part)");
+    s.string("inputs.cost", "",
+             "a paper pipeline's cost.json (the estimate before its work and what it spent); empty: none");
     // Fits of <A_c>(eps).
     s.choice("fit.model", "both", {"cubic", "quintic", "both"}, "amplitude models to fit");
     s.real("fit.omega_c", 0.0, 0.0, 1e4, "1/sqrt(d/g)",

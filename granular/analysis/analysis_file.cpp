@@ -32,6 +32,19 @@ AnalysisFile read_analysis_file(const std::filesystem::path& file) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   f.k_c = h.has_attr("/", "k_c") ? h.attr_real("/", "k_c") : kNaN;
   f.S_m = h.has_attr("/", "S_m") ? h.attr_real("/", "S_m") : kNaN;
+  f.tau_v = h.has_attr("/", "tau_v") ? h.attr_real("/", "tau_v") : kNaN;
+  if (h.exists("tau") && h.exists("F_v")) {
+    f.tau = h.real("tau");
+    f.F_v = h.real("F_v");
+    if (f.tau.size() != f.F_v.size())
+      throw InputError(fmt::format("'{}': tau and F_v differ in length", file.string()));
+  }
+  f.A_c = h.real("A_c");
+  // A_c's sample times: only where they match it in length (a file whose A_c was replaced by
+  // other samples, as the report's tests do, keeps usable samples without times)
+  if (h.exists("t_A")) f.t_A = h.real("t_A");
+  if (f.t_A.size() != f.A_c.size()) f.t_A.clear();
+  f.transient = scene.real("observe.transient");
   return f;
 }
 

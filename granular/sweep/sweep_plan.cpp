@@ -65,13 +65,6 @@ SceneSchema build() {
   return s;
 }
 
-// A TOML float literal (33 -> "33.0"), exact to the last bit.
-std::string toml_real(double x) {
-  std::string s = fmt::format("{:.17g}", x);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
   if (!in) throw InputError(fmt::format("cannot read scene file '{}'", p.string()));

@@ -14,6 +14,7 @@
 #include "continuum/sh/scene_schema.hpp"
 #include "fitting/report/scene_schema.hpp"
 #include "granular/scene_schema.hpp"
+#include "pipeline/paper_plan.hpp"
 #include "granular/simulation.hpp"
 #include "granular/sweep/sweep_plan.hpp"
 
@@ -65,6 +66,15 @@ TEST(ShippedConfigs, ContinuumScenesLoad) {
     const bool sh = f.filename().string().rfind("sh", 0) == 0;
     EXPECT_NO_THROW((void)lf::Scene::load(sh ? lf::sh::scene_schema() : lf::langevin::scene_schema(), f));
   }
+}
+
+TEST(ShippedConfigs, PaperPlansLoadInBothProfiles) {
+  for (const auto& f : configs("paper"))
+    for (const char* profile : {"quick", "full"}) {
+      SCOPED_TRACE(f.string() + " " + profile);
+      const auto p = lf::pipeline::load_paper_plan(f, profile, {}, "");
+      EXPECT_FALSE(p.sweeps.empty());
+    }
 }
 
 TEST(ShippedConfigs, ReportsLoad) {

@@ -111,3 +111,21 @@ TEST(Fidelity, TableFromAHandMadeReport) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), rows.size() + 1);
   EXPECT_NE(csv.find(",\"ebc, dbc\","), std::string::npos) << csv;
 }
+
+TEST(Fidelity, LambdaSigmaSlopeIsJudgedByItsSign) {
+  // the paper states a linear growth of lambda_c with Sigma, no slope: "yes" when the fitted
+  // slope is positive by two of its errors
+  json d;
+  d["sweeps"] = json::array();
+  d["lambda_sigma"] = json::array({{{"sweep", "wide"}, {"branch", "ebc"}, {"lx", 400.0},
+                                    {"fit", {{"a", 1.0}, {"b", 0.5}, {"b_err", 0.2}, {"n", 5}}}},
+                                   {{"sweep", "wide"}, {"branch", "pbc"}, {"lx", 400.0},
+                                    {"fit", {{"a", 1.0}, {"b", 0.3}, {"b_err", 0.2}, {"n", 5}}}},
+                                   {{"sweep", "wide"}, {"branch", "dbc"}, {"lx", 400.0},
+                                    {"fit", {{"error", "2 point(s) above threshold"}}}}});
+  const json rows = fidelity_table(d, "narrow");
+  EXPECT_EQ(find(rows, "d lambda_c / d Sigma", "wide [ebc]")["agrees"], "yes");   // 0.5 - 0.4 > 0
+  EXPECT_EQ(find(rows, "d lambda_c / d Sigma", "wide [pbc]")["agrees"], "no");    // 0.3 - 0.4 < 0
+  EXPECT_EQ(find(rows, "d lambda_c / d Sigma", "wide [dbc]")["agrees"], "not judged");
+  EXPECT_EQ(find(rows, "d lambda_c / d Sigma", "wide [ebc]")["box"], "wide");
+}
