@@ -87,6 +87,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
       rows.push_back({html_escape(s["label"].get<std::string>()), num(s.value("omega_c", json()), "{:.4g}"),
                       num(d["paper"]["omega_c"]) + " &plusmn; 0.1"});
     pg.table({"sweep", "&omega;<sub>c</sub> (from its &epsilon;)", "paper (narrow EBC/PBC)"}, rows);
+    continuation_note(pg, d);
   }
   missing_list(pg, d, "sweeps");
 

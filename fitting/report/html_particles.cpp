@@ -90,6 +90,18 @@ void convergence_section(Page& pg, const json& d, const std::map<std::string, st
   missing_list(pg, d, "convergence");
 }
 
+void continuation_note(Page& pg, const json& d) {
+  for (const auto& c : d.value("continuation", json::array()))
+    pg.p(fmt::format("<b>Continuation</b> ({}, {}): each of its {} continued points started from its neighbour's "
+                     "final state and discarded {} time units instead of a fresh start's {}: {} simulated time units "
+                     "fewer for the same statistics. Its up and down branches are drawn apart above: "
+                     "where they differ, the state depends on where it came from (hysteresis or metastability over "
+                     "this run length).",
+                     html_escape(c.value("sweep", "")), html_escape(c.value("direction", "")),
+                     num(c.value("continued_points", json())), num(c.value("transient_continued", json())),
+                     num(c.value("transient_fresh", json())), num(c.value("time_units_saved", json()), "{:.0f}")));
+}
+
 void pipeline_cost_section(Page& pg, const json& d) {
   if (!d.contains("pipeline_cost")) return;
   const json& c = d["pipeline_cost"];

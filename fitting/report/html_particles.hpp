@@ -13,6 +13,7 @@ void fields_section(page::Page& pg, const nlohmann::json& d, const std::map<std:
 void correlation_figure(page::Page& pg, const nlohmann::json& d, const std::map<std::string, std::string>& figs);
 void width_sections(page::Page& pg, const nlohmann::json& d, const std::map<std::string, std::string>& figs);
 void convergence_section(page::Page& pg, const nlohmann::json& d, const std::map<std::string, std::string>& figs);
+void continuation_note(page::Page& pg, const nlohmann::json& d);
 void pipeline_cost_section(page::Page& pg, const nlohmann::json& d);
 
 }  // namespace lf::fitting::report

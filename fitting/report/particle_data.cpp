@@ -216,6 +216,24 @@ void gather_convergence(const Scene& sc, json& out) {
   }
 }
 
+// What continuation saved ("time_units_saved" against fresh starts for the same statistics),
+// from the continuation.json `granular sweep` writes beside a continuation sweep's summary.
+void gather_continuation(const Scene& sc, json& out) {
+  out["continuation"] = json::array();
+  for (const auto& file : sc.string_list("inputs.sweeps")) {
+    const fs::path c = fs::path(file).parent_path() / "continuation.json";
+    std::error_code ec;
+    if (!fs::exists(c, ec)) continue;
+    try {
+      json j = read_json(c);
+      j["sweep"] = fs::path(file).parent_path().filename().string();
+      out["continuation"].push_back(j);
+    } catch (const std::exception& e) {
+      out["missing"]["sweeps"].push_back(fmt::format("{}: {}", c.string(), e.what()));
+    }
+  }
+}
+
 void gather_pipeline_cost(const Scene& sc, json& out) {
   const std::string f = sc.str("inputs.cost");
   if (f.empty()) return;
@@ -249,6 +267,7 @@ void gather_particle_data(const Scene& sc, json& out) {
   gather_spacetime(sc, out);
   gather_lambda_sigma(sc, out);
   gather_convergence(sc, out);
+  gather_continuation(sc, out);
   gather_pipeline_cost(sc, out);
 }
 

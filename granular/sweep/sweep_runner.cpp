@@ -246,6 +246,8 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
                                      {"transient_fresh", fresh},
                                      {"transient_continued", cont},
                                      {"time_units_saved", saved}};
+      // beside the summary, for the report (which reads the summary's files, not this JSON)
+      write_json_atomic(plan.out_dir / "continuation.json", out.summary["continuation"]);
     }
     out.summary["points"] = plan.points.size();
     out.summary["finished"] = rows.size();

@@ -6,7 +6,8 @@
 // finished). Started again, a sweep skips finished points, analyses complete runs that
 // lack result.json, and resumes the others from their checkpoints (resume_run): nothing
 // computed is lost. When every rank is done, rank 0 writes OUT/summary.csv,
-// OUT/summary.h5 and OUT/transition.csv (see summary.hpp).
+// OUT/summary.h5 and OUT/transition.csv (see summary.hpp), and for a continuation sweep
+// OUT/continuation.json (the simulated time its chains saved against fresh starts).
 #include <functional>
 #include <string>
 #include <vector>

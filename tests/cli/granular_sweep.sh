@@ -65,6 +65,8 @@ c = json.load(open(f"{d}/cont.json"))
 assert c["continuation"] == {"direction": "both", "chains": 2, "continued_points": 2, "transient_fresh": 2.0,
                              "transient_continued": 0.5, "time_units_saved": 3.0}, c["continuation"]
 assert set(c["transitions"]) == {"ebc up", "ebc down"}, c["transitions"].keys()
+# the same beside the summary, for the report
+assert json.load(open(f"{d}/cont/continuation.json")) == c["continuation"]
 for name, prev in (("ebc_up_w40.0000_s0", "ebc_up_w30.0000_s0"), ("ebc_down_w30.0000_s0", "ebc_down_w40.0000_s0")):
     with h5py.File(f"{d}/cont/{name}/RUN.h5", "r") as f:
         assert f.attrs["started_from"] == os.path.realpath(f"{d}/cont/{prev}/RUN.h5"), (f.attrs["started_from"], prev)
