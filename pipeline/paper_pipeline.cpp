@@ -324,6 +324,16 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
   for (const auto& s : plan.sh) shs.push_back(s.out.string());
   std::string note = plan.note;
   if (plan.profile == "quick" && note.empty()) note = "quick profile: every run is short";
+  // a --partial report says what it lacks
+  std::string unfinished;
+  for (std::size_t i = 0; i < plan.sweeps.size(); ++i)
+    if (!opt.run && estimate["sweeps"][i]["remaining"].get<std::size_t>() > 0)
+      unfinished += fmt::format("{}{} ({} of {} points finished)", unfinished.empty() ? "" : ", ",
+                                plan.sweeps[i].name, estimate["sweeps"][i]["finished"].get<std::size_t>(),
+                                plan.sweeps[i].plan.points.size());
+  if (!unfinished.empty())
+    note += std::string(note.empty() ? "" : " ") + "Partial (--partial): drawn from the finished points of " +
+            unfinished + ".";
   std::vector<std::string> rs = {
       "report.title=" + toml_string(ps.str("plan.title")),
       "report.note=" + toml_string(note),

@@ -124,7 +124,7 @@ void pipeline_cost_section(Page& pg, const json& d) {
                       sp.is_null() ? "&ndash;" : num(sp.value("events", json()), "{:.3g}"),
                       sp.is_null() ? "&ndash;" : num(sp.value("cpu_hours", json()), "{:.3g}")});
     }
-  pg.table({"sweep", "points", "to run (estimate)", "events (estimate)", "CPU-hours (estimate)", "rates from",
+  pg.table({"sweep", "points", "unfinished at the start", "events (estimate)", "CPU-hours (estimate)", "rates from",
             "finished", "events (spent)", "CPU-hours (spent)"},
            rows);
   pg.p(fmt::format("Estimate: {} CPU-hours, about {} h of wall time on {} worker(s). Spent by all finished points "

@@ -44,7 +44,8 @@ TEST(PaperPlan, QuickProfileShortensEverySweepPoint) {
     for (const auto& pt : s.plan.points) {
       const auto sc = s.plan.scene_of(pt);
       EXPECT_DOUBLE_EQ(sc.real("run.duration"), 300.0) << pt.name;
-      EXPECT_DOUBLE_EQ(sc.real("observe.transient"), 50.0) << pt.name;
+      // a continued point keeps its shorter transient (paper_continuation: 20 time units)
+      EXPECT_DOUBLE_EQ(sc.real("observe.transient"), pt.start_from.empty() ? 50.0 : 20.0) << pt.name;
       EXPECT_EQ(pt.seed_index, 0) << pt.name;
     }
   }
