@@ -245,21 +245,28 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
   std::vector<const Finished*> swept;
   for (const auto& f : all)
     if (f.branch_points >= 2) swept.push_back(&f);
-  auto choose = [&](const std::vector<double>& targets) {
+  // first_only: from the plan's first sweep and its first branch only (the paper draws the
+  // fields and F_v "in the narrow system", "for several omega and EBC in the narrow container")
+  auto choose = [&](const std::vector<double>& targets, bool first_only = false) {
     std::vector<double> eps;
     std::vector<std::string> br;
+    const std::string first = swept.empty() ? "" : swept.front()->sweep + "/" + swept.front()->branch;
     for (const auto* f : swept) {
+      if (first_only && f->sweep + "/" + f->branch != first) continue;
       eps.push_back(f->eps);
       br.push_back(f->sweep + "/" + f->branch);
     }
+    std::vector<const Finished*> pool;
+    for (const auto* f : swept)
+      if (!first_only || f->sweep + "/" + f->branch == first) pool.push_back(f);
     std::vector<const Finished*> c;
-    for (auto i : nearest_by_eps(eps, br, targets)) c.push_back(swept[i]);
+    for (auto i : nearest_by_eps(eps, br, targets)) c.push_back(pool[i]);
     return c;
   };
   const auto ps_points = choose(ps.real_list("report.ps_eps"));
   const auto structure_points = choose(ps.real_list("report.structure_eps"));
-  const auto field_points = choose(ps.real_list("report.fields_eps"));
-  const auto acf_points = choose(ps.real_list("report.autocorrelation_eps"));
+  const auto field_points = choose(ps.real_list("report.fields_eps"), true);
+  const auto acf_points = choose(ps.real_list("report.autocorrelation_eps"), true);
   std::map<double, const Finished*> by_width;  // one run per box width: the longest
   for (const auto& f : all)
     if (std::abs(f.omega - ps.real("report.spacetime_omega")) < 1e-9 && f.boundary == ps.str("report.spacetime_boundary"))

@@ -50,9 +50,11 @@ const SceneSchema& paper_plan_schema() {
     s.real_list("report.structure_eps", {-0.1, -0.03, 0.0, 0.05, 0.15}, -1.0, 10.0, "1",
                 "eps of the points whose S(k) is drawn");
     s.real_list("report.fields_eps", {-0.1, 0.1}, -1.0, 10.0, "1",
-                "eps of the points whose time-averaged fields n, T, v are drawn (Leidenfrost, convective)");
+                "eps of the points whose time-averaged fields n, T, v are drawn (Leidenfrost, convective), from "
+                "the first branch of the plan's first sweep");
     s.real_list("report.autocorrelation_eps", {-0.3, -0.15, -0.08, -0.03}, -1.0, 0.0, "1",
-                "eps of the points whose F_v(tau) is drawn (below threshold)");
+                "eps of the points whose F_v(tau) is drawn (below threshold), from the first branch of the plan's "
+                "first sweep");
     s.real("report.spacetime_omega", 35.0, 0.0, 1e4, "sqrt(g/d)",
            "omega of the n(x,t) figure: the point at this omega of each box width (the paper's Fig. "
            "fig:spatiotemporal: omega = 35, EBC)");

@@ -4,6 +4,7 @@ fig:SpatioTemporal), lambda_Sigma (Fig. fig:komega, inset) and convergence (spee
 accuracy of the particle sweeps, beside the continuum models' costs)."""
 import numpy as np
 import matplotlib.pyplot as plt
+from matplotlib.colors import LogNorm
 
 
 def _arr(v):
@@ -25,10 +26,13 @@ def fig_fields(d, save):
         top = z[np.any(occupied, axis=1)].max() + 2 if occupied.any() else z.max()
         ext = [x[0] - 0.5 * (x[1] - x[0]), x[-1] + 0.5 * (x[1] - x[0]), z[0], z[-1]]
         title = rf"$\omega = {f['omega']:g}$, {f['boundary']}, $l_x = {f['lx']:g}$"
-        for i, (v, lab, cmap) in enumerate(((n, r"$\langle n\rangle_t$", "viridis"),
-                                            (np.where(occupied, T, np.nan), r"$\langle T\rangle_t$", "inferno"))):
+        Tm = np.where(occupied & (T > 0), T, np.nan)
+        for i, (v, lab, cmap, norm) in enumerate(
+                ((n, r"$\langle n\rangle_t$", "viridis", None),
+                 (Tm, r"$\langle T\rangle_t$ (log)", "inferno",
+                  LogNorm(np.nanmin(Tm), np.nanmax(Tm)) if np.isfinite(Tm).any() else None))):
             ax = axes[i][j]
-            im = ax.imshow(v, origin="lower", extent=ext, aspect="auto", cmap=cmap)
+            im = ax.imshow(v, origin="lower", extent=ext, aspect="auto", cmap=cmap, norm=norm)
             fig.colorbar(im, ax=ax, label=lab)
             ax.set_ylim(0, top)
             ax.set_title(title if i == 0 else "", fontsize=9)

@@ -184,7 +184,7 @@ void gather_convergence(const Scene& sc, json& out) {
       }
     }
     for (auto& [b, pts] : by_branch) {
-      if (pts.size() < 5) continue;
+      if (pts.size() < 4) continue;  // the quintic fit with omega_c free has two parameters
       std::sort(pts.begin(), pts.end(), [](const auto& x, const auto& y) { return x.omega < y.omega; });
       // the reference point: the sweep's own omega_c (eps nearest 0 in its summary)
       double w_ref = pts[pts.size() / 2].omega;

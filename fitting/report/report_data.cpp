@@ -39,6 +39,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string stem(const std::string& path) { return fs::path(path).filename().string(); }
 
+// A sweep's label: its directory's name where the file is a sweep's own summary.csv or
+// summary.h5 (a pipeline's sweeps all have one), else the file's name.
+std::string sweep_label(const std::string& path) {
+  const fs::path p(path);
+  const std::string f = p.filename().string();
+  if (f.rfind("summary.", 0) == 0 && !p.parent_path().filename().empty()) return p.parent_path().filename().string();
+  return f;
+}
+
 // A mode curve on `n` points of [lo, hi] in eps.
 std::vector<double> linspace(double lo, double hi, int n) {
   std::vector<double> v(n);
@@ -69,11 +78,11 @@ struct Group {
 // written before sweeps had axes carry no branch column, and their branch is their boundary.
 std::vector<Group> sweep_groups(const std::string& file, const DataTable& t) {
   const char* key = t.has_text("branch") ? "branch" : "boundary";
-  if (!t.has_text(key)) return {{stem(file), t, ""}};
+  if (!t.has_text(key)) return {{sweep_label(file), t, ""}};
   std::vector<Group> g;
   std::set<std::string> seen;
   for (const auto& b : t.text(key))
-    if (seen.insert(b).second) g.push_back({stem(file) + " [" + b + "]", t.where(key, b), b});
+    if (seen.insert(b).second) g.push_back({sweep_label(file) + " [" + b + "]", t.where(key, b), b});
   return g;
 }
 
@@ -321,7 +330,10 @@ void gather_structure(const Scene& sc, json& out) {
       const auto a = granular::analysis::read_analysis_file(file);
       // a run's analysis file is named by its run (the sweep point's directory)
       std::string label = stem(file);
-      if (label.rfind("RUN", 0) == 0) label = std::filesystem::path(file).parent_path().filename().string();
+      if (label.rfind("RUN", 0) == 0) {
+        const fs::path dir = fs::path(file).parent_path();
+        label = (dir.parent_path().filename() / dir.filename()).string();  // sweep/point
+      }
       label += fmt::format(" (omega = {:.4g})", a.omega);
       curves.push_back({{"label", label}, {"k", a.k_fine}, {"S", a.S_fine}});
     } catch (const std::exception& e) {
