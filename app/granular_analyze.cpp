@@ -91,6 +91,7 @@ void register_granular_analyze(CLI::App& granular) {
                   "tau_v noise floor: this many rms of F_v over its upper half of lags (3; 0: none)");
   cmd->add_option("--blocks", o->a.blocks, "blocks for the errors of C, tau_v, k_c, S_m (5)");
   cmd->add_option("--k-max", o->a.k_max, "k_c is searched in 0 < k <= k_max (0.1; 0: every mode)");
+  cmd->add_option("--k-min", o->a.k_min, "k_c is searched from k_min (0: 1/(4 l_x))");
   cmd->add_option("--hist-bins", o->a.hist_bins, "bins of the A_c histogram (40)");
   cmd->add_option("--c-window-periods", o->a.c_window_periods,
                   "C(t) on short-time fields of this many drive periods, the stored windows merged (5, as the "

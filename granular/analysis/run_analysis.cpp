@@ -275,7 +275,10 @@ void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, 
   if (!(N > 0) || !std::isfinite(N))
     throw InputError(fmt::format("'{}': dataset '/columns/n' counts {} particles in its first sample",
                                  in.path().string(), N));
-  StructureFactor sf(nx, dx);
+  if (!(opt.k_min >= 0)) throw InputError(fmt::format("'{}': k_min = {} must be >= 0", in.path().string(), opt.k_min));
+  if (opt.k_max > 0 && !(opt.k_min < opt.k_max))
+    throw InputError(fmt::format("'{}': k_min = {} is not below k_max = {}", in.path().string(), opt.k_min, opt.k_max));
+  StructureFactor sf(nx, dx, StructureFactorGrid{.per_harmonic = 8, .k_min = opt.k_min});
   r.sk = sf.compute(n, 0, nt, N, opt.k_max);
   if (!std::isfinite(r.sk.k_c))
     throw InputError(fmt::format("'{}': S(k) of '/columns/n' has no maximum (its counts are not finite)",
@@ -341,6 +344,7 @@ AnalysisResult analyze_run(const std::filesystem::path& run_file, const Analysis
   j["min_occupancy"] = opt.min_occupancy;
   j["blocks"] = opt.blocks;
   j["k_max"] = opt.k_max;
+  j["k_min"] = opt.k_min;
   convection(in, opt, j, r, A * omega);
   correlation(in, opt, j, r);
   columns(in, opt, j, r, omega);

@@ -30,6 +30,14 @@ struct AnalysisOptions {
   int blocks = 5;              // blocks for the errors of C, tau_v, k_c, S_m
   int hist_bins = 40;          // histogram of A_c(t)
   double k_max = 0.1;          // k_c searched in 0 < k <= k_max (0: all modes)
+  // k_c searched from k_min (0: the structure factor's own 1/(4 l_x)). The paper: "Transient
+  // modulations of the bed are captured in S(k) by the appearance and steady increase of a
+  // narrow peak at k ~ 0.02 ... We define the critical mode k_c by the position of this
+  // maximum" (Sec. sec:StaticStructure): k_c is that peak's. Where a slower mode longer than
+  // the rolls has more variance (the wide box: the column mass drifting between a convecting
+  // and a Leidenfrost region over hundreds of time units), the search from k_min finds the
+  // rolls' peak and not the box's longest mode.
+  double k_min = 0.0;
   VelocityField velocity_field = VelocityField::ColumnMean;  // which v_z(x, t) A_c reads
   double c_window_periods = 5.0;  // C(t) on short-time fields of this many drive periods
 };

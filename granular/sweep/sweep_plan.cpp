@@ -55,6 +55,9 @@ SceneSchema build() {
   s.real("analysis.noise_sigmas", 3.0, 0.0, 100.0, "1",
          "tau_v fit window ends where F_v falls below this many noise rms (of its upper half of lags)");
   s.real("analysis.k_max", 0.1, 0.0, 1e3, "1/d", "k_c is searched in 0 < k <= k_max (0: every mode)");
+  s.real("analysis.k_min", 0.0, 0.0, 1e3, "1/d",
+         "k_c is searched from k_min (0: 1/(4 l_x)); the paper's k_c is the position of \"a narrow peak at k ~ "
+         "0.02\", which a slower, longer mode can outgrow in a wide box");
   s.integer("analysis.hist_bins", 40, 1, 100000, "bins of the A_c histogram");
   s.real("analysis.c_window_periods", 5.0, 0.0, 1e6, "periods",
          "C(t) is taken on short-time fields of this many drive periods (the stored windows merged; the paper's "
@@ -123,6 +126,10 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   p.analysis.tail_excess = s.real("analysis.tail_excess");
   p.analysis.noise_sigmas = s.real("analysis.noise_sigmas");
   p.analysis.k_max = s.real("analysis.k_max");
+  p.analysis.k_min = s.real("analysis.k_min");
+  if (p.analysis.k_max > 0 && !(p.analysis.k_min < p.analysis.k_max))
+    throw InputError(fmt::format("{}: analysis.k_min = {} must be below analysis.k_max = {}", file.string(),
+                                 p.analysis.k_min, p.analysis.k_max));
   p.analysis.hist_bins = static_cast<int>(s.integer("analysis.hist_bins"));
   p.analysis.velocity_field = analysis::velocity_field_from_name(s.str("analysis.velocity_field"));
   p.analysis.c_window_periods = s.real("analysis.c_window_periods");

@@ -156,6 +156,55 @@ TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
   EXPECT_NEAR(r.summary["lambda_c"].get<double>() * r.summary["k_c"].get<double>(), 1.0, 1e-12);
 }
 
+// The paper's k_c is "the position of this maximum", the narrow peak at k ~ 0.02 that the rolls
+// make; a longer mode with more variance (the wide box's slow mass drift) must not take its
+// place when the search starts above it. Two travelling waves, the stronger (amplitude 3) at
+// k = 1/50 and the weaker (1.5) at 4/50: S(k) ~ amplitude^2, so the whole curve's maximum is
+// at 1/50, and from k_min = 2.5/50 it is at 4/50.
+TEST(RunAnalysis, KcSearchedFromKminFindsTheShorterPeak) {
+  const auto scene = lf::Scene::defaults(granular_schema(), {"box.lx=50.0"});
+  ColumnsObserver cols({0.1, 1.0, 0.0});
+  FieldsObserver fields({0.1, 1.0, 10.0, 1, 2.0, 10.0, 0.0});
+  CentreOfMassObserver com(0.1);
+  test::OwnedSample s;
+  s.box.lx = 50;
+  s.box.ly = 5;
+  auto fill = [&](int k) {
+    s.clear();
+    s.t = 0.1 * k;
+    for (int ix = 0; ix < 50; ++ix) {
+      const double x = (ix + 0.5) / 50.0;
+      const int n = 12 + static_cast<int>(std::lround(3 * std::cos(2 * std::numbers::pi * (x - k / 32.0)) +
+                                                      1.5 * std::cos(2 * std::numbers::pi * (4 * x - k / 10.0))));
+      for (int p = 0; p < n; ++p) s.add(ix + 0.5, 2.5, p + 0.5, 0, 0, 0);
+    }
+  };
+  fill(0);
+  for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_start(s.info(), s.view());
+  for (int k = 1; k <= 320; ++k) {
+    fill(k);
+    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_sample(s.view());
+  }
+  const auto path = std::filesystem::temp_directory_path() / "lf_obs_two_waves_RUN.h5";
+  {
+    lf::H5Writer w(path);
+    lf::write_provenance(w, lf::Provenance::now(1), &scene);
+    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->write(w, "/" + o->name());
+    w.commit();
+  }
+  const auto whole = analysis::analyze_run(path);
+  EXPECT_NEAR(whole.summary["k_c"].get<double>(), 1.0 / 50.0, 0.1 / (8 * 50.0));
+  analysis::AnalysisOptions o;
+  o.k_min = 2.5 / 50.0;
+  const auto from = analysis::analyze_run(path, o);
+  EXPECT_NEAR(from.summary["k_c"].get<double>(), 4.0 / 50.0, 0.1 / (8 * 50.0));
+  EXPECT_DOUBLE_EQ(from.summary["k_min"].get<double>(), 2.5 / 50.0);
+  EXPECT_LT(from.summary["S_m"].get<double>(), whole.summary["S_m"].get<double>());
+  o.k_min = 0.2;  // above k_max = 0.1
+  EXPECT_THROW((void)analysis::analyze_run(path, o), lf::InputError);
+  std::filesystem::remove(path);
+}
+
 // A run file whose datasets disagree in shape is refused by name, not handed to the analysis
 // (the h5 fuzz target's input: a real run file with /columns/n's length changed from 75 to 4171
 // rows, which made mode_amplitude throw std::invalid_argument out of analyze_run).
