@@ -121,9 +121,12 @@ def fig_convergence(d, save):
         lab = f"{c['sweep']} [{c['branch']}]"
         A = _arr([x.get("A_ref_err") for x in r]) / _arr([x.get("A_ref") for x in r])
         axes[0].loglog(wall, A, "o-", color=f"C{i}", label=lab)
+        # a fit whose error exceeds its value says nothing: left out (the table keeps it)
         se = _arr([x.get("sigma_err") for x in r]) / _arr([x.get("sigma") for x in r])
-        axes[1].loglog(wall, se, "o-", color=f"C{i}", label=lab)
-        axes[2].loglog(wall, _arr([x.get("omega_c_err") for x in r]), "o-", color=f"C{i}", label=lab)
+        axes[1].loglog(wall, np.where(se < 1, se, np.nan), "o-", color=f"C{i}", label=lab)
+        we = _arr([x.get("omega_c_err") for x in r])
+        axes[2].loglog(wall, np.where(we < 0.1 * _arr([x.get("omega_c") for x in r]), we, np.nan), "o-",
+                       color=f"C{i}", label=lab)
         for ax in axes:
             for x, L in zip(wall, [x["L"] for x in r]):
                 if np.isfinite(x) and i == 0:

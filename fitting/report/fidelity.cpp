@@ -102,7 +102,9 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
     };
     const double w = num(s, "omega_c"), we = num(s, "omega_c_err");
     add("omega_c", w, we, s.value("omega_c_from", ""));
-    if (std::isfinite(w) && std::isfinite(we)) wc[box][boundary] = {w, we};
+    // the orderings take each (box, boundary)'s first sweep: a later one of the same boundary
+    // (a continuation sweep's "ebc up" branch) must not replace the sweep the plan lists first
+    if (std::isfinite(w) && std::isfinite(we)) wc[box].emplace(boundary, std::pair{w, we});
     add("delta_omega", num(s, "delta_omega"), num(s, "delta_omega_err"),
         s.contains("delta_omega") ? "two-line construction (transition.csv), error from the omega spacing"
                                   : "no transition.csv beside the summary");

@@ -122,8 +122,11 @@ void gather_lambda_sigma(const Scene& sc, json& out) {
       const DataTable g = key ? t.where(key, b) : t;
       const auto w = g.col("omega"), eps = g.col("eps"), kc = g.col("k_c"), kce = g.col_or_nan("k_c_err"),
                  A = g.col_or_nan("amplitude"), lx = g.col_or_nan("lx");
+      // the wide box only: "in the narrow container solid walls fix k_c" (Sec.
+      // sec:StaticStructure), and the paper's inset is "lambda_c(Sigma) for the wide container"
+      if (lx.empty() || !(lx[0] >= 200.0)) continue;
       json e{{"sweep", fs::path(file).parent_path().filename().string()}, {"branch", b}, {"file", file},
-             {"lx", lx.empty() || !std::isfinite(lx[0]) ? json(nullptr) : json(lx[0])}};
+             {"lx", lx[0]}};
       std::vector<double> S, L, Le;
       bool all_err = true;
       for (std::size_t i = 0; i < g.rows(); ++i) {

@@ -129,3 +129,16 @@ TEST(Fidelity, LambdaSigmaSlopeIsJudgedByItsSign) {
   EXPECT_EQ(find(rows, "d lambda_c / d Sigma", "wide [dbc]")["agrees"], "not judged");
   EXPECT_EQ(find(rows, "d lambda_c / d Sigma", "wide [ebc]")["box"], "wide");
 }
+
+TEST(Fidelity, OrderingsTakeEachBoundarysFirstSweep) {
+  // a continuation sweep's branch of the same boundary, listed after the plain sweep, must not
+  // replace it in omega_c(PBC) - omega_c(EBC)
+  json d;
+  d["sweeps"] = json::array({{{"label", "n [ebc]"}, {"boundary", "ebc"}, {"lx", 50.0}, {"omega_c", 33.2}, {"omega_c_err", 0.1}},
+                             {{"label", "n [pbc]"}, {"boundary", "pbc"}, {"lx", 50.0}, {"omega_c", 34.4}, {"omega_c_err", 0.1}},
+                             {{"label", "c [ebc up]"}, {"boundary", "ebc"}, {"lx", 50.0}, {"omega_c", 33.8}, {"omega_c_err", 0.25}}});
+  const json rows = fidelity_table(d, "narrow");
+  const json& r = find(rows, "omega_c(PBC) - omega_c(EBC)", "");
+  EXPECT_NEAR(r["ours"].get<double>(), 34.4 - 33.2, 1e-12);
+  EXPECT_NEAR(r["ours_err"].get<double>(), std::hypot(0.1, 0.1), 1e-12);
+}
