@@ -226,7 +226,6 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
                    so.summary_only ? "" : ": running the rest");
     const auto res = granular::sweep::run_sweep(s.plan, so);
     if (res.interrupted) {
-      outcome.interrupted = true;
       throw RunError(fmt::format("paper: interrupted in sweep '{}'; the finished points and the checkpoints are "
                                  "in {}: the same command resumes",
                                  s.name, s.plan.out_dir.string()));
@@ -248,17 +247,17 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
   // first_only: from the plan's first sweep and its first branch only (the paper draws the
   // fields and F_v "in the narrow system", "for several omega and EBC in the narrow container")
   auto choose = [&](const std::vector<double>& targets, bool first_only = false) {
+    const std::string first = swept.empty() ? "" : swept.front()->sweep + "/" + swept.front()->branch;
+    std::vector<const Finished*> pool;
     std::vector<double> eps;
     std::vector<std::string> br;
-    const std::string first = swept.empty() ? "" : swept.front()->sweep + "/" + swept.front()->branch;
     for (const auto* f : swept) {
-      if (first_only && f->sweep + "/" + f->branch != first) continue;
+      const std::string b = f->sweep + "/" + f->branch;
+      if (first_only && b != first) continue;
+      pool.push_back(f);
       eps.push_back(f->eps);
-      br.push_back(f->sweep + "/" + f->branch);
+      br.push_back(b);
     }
-    std::vector<const Finished*> pool;
-    for (const auto* f : swept)
-      if (!first_only || f->sweep + "/" + f->branch == first) pool.push_back(f);
     std::vector<const Finished*> c;
     for (auto i : nearest_by_eps(eps, br, targets)) c.push_back(pool[i]);
     return c;

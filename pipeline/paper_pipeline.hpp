@@ -38,7 +38,6 @@ struct PipelineOptions {
 
 struct PipelineOutcome {
   nlohmann::json summary;  // rank 0: what ran, what was chosen, the cost, the report's files
-  bool interrupted = false;
 };
 
 // Throws InputError when a sweep is unfinished and neither run nor partial is set (naming
