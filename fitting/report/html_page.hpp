@@ -24,10 +24,14 @@ inline std::string num(const json& v, const char* f = "{:.4g}") {
 }
 
 // A long input path in a table cell: its last component, the whole path on hover.
+// A run's own file (RUN.h5, RUN.analysis.h5) is named by its sweep and point: the last three.
 inline std::string short_input(const std::string& path) {
-  const auto k = path.rfind('/');
+  auto k = path.rfind('/');
   if (k == std::string::npos) return html_escape(path);
-  return "<span title=\"" + html_escape(path) + "\">" + html_escape(path.substr(k + 1)) + "</span>";
+  if (path.compare(k + 1, 4, "RUN.") == 0)
+    for (int up = 0; up < 2 && k != std::string::npos && k > 0; ++up) k = path.rfind('/', k - 1);
+  const std::string shown = k == std::string::npos ? path : path.substr(k + 1);
+  return "<span title=\"" + html_escape(path) + "\">" + html_escape(shown) + "</span>";
 }
 
 inline std::string pm(const json& obj, const std::string& key) {
