@@ -119,8 +119,10 @@ TEST(RunAnalysis, SyntheticRunFileGivesTheImposedObservables) {
   EXPECT_NEAR(j["lfo_frequency"].get<double>(), 1.0 / (2 * std::numbers::pi), 0.01);
 }
 
-TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
-  // columns only: a travelling density wave at k = 2/50 on top of noise-free counts
+// A 50-wide run file of columns only: counts(ix, k) particles in column ix at sample k
+// (t = 0.1 k, k = 0 .. 320), fed through the observers as the engine would.
+template <class Counts>
+std::filesystem::path column_wave_run(const std::string& name, Counts counts) {
   const auto scene = lf::Scene::defaults(granular_schema(), {"box.lx=50.0"});
   ColumnsObserver cols({0.1, 1.0, 0.0});
   FieldsObserver fields({0.1, 1.0, 10.0, 1, 2.0, 10.0, 0.0});
@@ -131,10 +133,8 @@ TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
   auto fill = [&](int k) {
     s.clear();
     s.t = 0.1 * k;
-    for (int ix = 0; ix < 50; ++ix) {
-      const int n = 6 + static_cast<int>(std::lround(3 * std::cos(2 * std::numbers::pi * (2.0 * (ix + 0.5) / 50.0 - k / 16.0))));
-      for (int p = 0; p < n; ++p) s.add(ix + 0.5, 2.5, p + 0.5, 0, 0, 0);
-    }
+    for (int ix = 0; ix < 50; ++ix)
+      for (int p = 0, n = counts(ix, k); p < n; ++p) s.add(ix + 0.5, 2.5, p + 0.5, 0, 0, 0);
   };
   fill(0);
   for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_start(s.info(), s.view());
@@ -142,13 +142,19 @@ TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
     fill(k);
     for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_sample(s.view());
   }
-  const auto path = std::filesystem::temp_directory_path() / "lf_obs_wave_RUN.h5";
-  {
-    lf::H5Writer w(path);
-    lf::write_provenance(w, lf::Provenance::now(1), &scene);
-    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->write(w, "/" + o->name());
-    w.commit();
-  }
+  const auto path = std::filesystem::temp_directory_path() / name;
+  lf::H5Writer w(path);
+  lf::write_provenance(w, lf::Provenance::now(1), &scene);
+  for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->write(w, "/" + o->name());
+  w.commit();
+  return path;
+}
+
+TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
+  // columns only: a travelling density wave at k = 2/50 on top of noise-free counts
+  const auto path = column_wave_run("lf_obs_wave_RUN.h5", [](int ix, int k) {
+    return 6 + static_cast<int>(std::lround(3 * std::cos(2 * std::numbers::pi * (2.0 * (ix + 0.5) / 50.0 - k / 16.0))));
+  });
   const auto r = analysis::analyze_run(path);
   // k_c: the maximum of S on the continuous k grid (8 points per harmonic), within a tenth of
   // its step of the imposed mode; the integer counts' distortion moves it a little
@@ -162,36 +168,11 @@ TEST(RunAnalysis, DensityWaveAtTheCriticalModeGivesKc) {
 // k = 1/50 and the weaker (1.5) at 4/50: S(k) ~ amplitude^2, so the whole curve's maximum is
 // at 1/50, and from k_min = 2.5/50 it is at 4/50.
 TEST(RunAnalysis, KcSearchedFromKminFindsTheShorterPeak) {
-  const auto scene = lf::Scene::defaults(granular_schema(), {"box.lx=50.0"});
-  ColumnsObserver cols({0.1, 1.0, 0.0});
-  FieldsObserver fields({0.1, 1.0, 10.0, 1, 2.0, 10.0, 0.0});
-  CentreOfMassObserver com(0.1);
-  test::OwnedSample s;
-  s.box.lx = 50;
-  s.box.ly = 5;
-  auto fill = [&](int k) {
-    s.clear();
-    s.t = 0.1 * k;
-    for (int ix = 0; ix < 50; ++ix) {
-      const double x = (ix + 0.5) / 50.0;
-      const int n = 12 + static_cast<int>(std::lround(3 * std::cos(2 * std::numbers::pi * (x - k / 32.0)) +
-                                                      1.5 * std::cos(2 * std::numbers::pi * (4 * x - k / 10.0))));
-      for (int p = 0; p < n; ++p) s.add(ix + 0.5, 2.5, p + 0.5, 0, 0, 0);
-    }
-  };
-  fill(0);
-  for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_start(s.info(), s.view());
-  for (int k = 1; k <= 320; ++k) {
-    fill(k);
-    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->on_sample(s.view());
-  }
-  const auto path = std::filesystem::temp_directory_path() / "lf_obs_two_waves_RUN.h5";
-  {
-    lf::H5Writer w(path);
-    lf::write_provenance(w, lf::Provenance::now(1), &scene);
-    for (Observer* o : std::initializer_list<Observer*>{&fields, &cols, &com}) o->write(w, "/" + o->name());
-    w.commit();
-  }
+  const auto path = column_wave_run("lf_obs_two_waves_RUN.h5", [](int ix, int k) {
+    const double x = (ix + 0.5) / 50.0;
+    return 12 + static_cast<int>(std::lround(3 * std::cos(2 * std::numbers::pi * (x - k / 32.0)) +
+                                             1.5 * std::cos(2 * std::numbers::pi * (4 * x - k / 10.0))));
+  });
   const auto whole = analysis::analyze_run(path);
   EXPECT_NEAR(whole.summary["k_c"].get<double>(), 1.0 / 50.0, 0.1 / (8 * 50.0));
   analysis::AnalysisOptions o;
