@@ -91,10 +91,10 @@ void sweep(const SweepCliOptions& o) {
   } else {
     for (const auto& [b, t] : j["transitions"].items()) {
       for (const char* reading : {"field", "time"})
-        fmt::print("{} <C>_t read as {}: two-line omega_c = {} (omega_1 = {}, omega_2 = {}, delta_omega = {}); "
+        fmt::print("{} <C>_t read as {}: {} omega_c = {} (omega_1 = {}, omega_2 = {}, delta_omega {} {}); "
                    "<C>_t = A omega at {}\n",
-                   b, reading, t[reading]["omega_c_lines"].dump(), t[reading]["omega_1"].dump(),
-                   t[reading]["omega_2"].dump(), t[reading]["delta_omega"].dump(), t[reading]["omega_cross"].dump());
+                   b, reading, t[reading].value("step", false) ? "step" : "two-line", t[reading]["omega_c_lines"].dump(), t[reading]["omega_1"].dump(),
+                   t[reading]["omega_2"].dump(), t[reading].value("step", false) ? "<=" : "=", t[reading]["delta_omega"].dump(), t[reading]["omega_cross"].dump());
       fmt::print("{}: eps from the {} omega_c = {}\n", b, t["eps_from"].get<std::string>(), t["omega_c_eps"].dump());
     }
     if (j.contains("continuation")) {

@@ -105,9 +105,23 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
     // the orderings take each (box, boundary)'s first sweep: a later one of the same boundary
     // (a continuation sweep's "ebc up" branch) must not replace the sweep the plan lists first
     if (std::isfinite(w) && std::isfinite(we)) wc[box].emplace(boundary, std::pair{w, we});
-    add("delta_omega", num(s, "delta_omega"), num(s, "delta_omega_err"),
-        s.contains("delta_omega") ? "two-line construction (transition.csv), error from the omega spacing"
-                                  : "no transition.csv beside the summary");
+    if (s.value("delta_omega_is_bound", false)) {
+      // the transient lies between two sweep points: the sweep bounds the width, it does
+      // not measure it, and a bound is not judged by the two-error rule
+      const double bound = num(s, "delta_omega");
+      const PaperValue* p = paper_value("delta_omega", box, boundary);
+      add("delta_omega", bound, kNaN,
+          fmt::format("upper bound, not a measurement: <C>_t steps between two adjacent sweep points (the step "
+                      "construction, transition.csv), so delta_omega <= {:.3g}{}",
+                      bound,
+                      p ? (p->value <= bound ? "; the paper's value lies within it" : "; the paper's value exceeds it")
+                        : ""));
+    } else {
+      add("delta_omega", num(s, "delta_omega"), num(s, "delta_omega_err"),
+          s.contains("delta_omega")      ? "two-line construction (transition.csv), error from the omega spacing"
+          : s.contains("transition_csv") ? "the two-line construction found no transition (transition.csv)"
+                                         : "no transition.csv beside the summary");
+    }
     if (const json* t = tau_of(d, label)) add("xi", num(*t, "xi"), num(*t, "xi_err"), "");
     if (const json* f = fit_of(d, label); f && f->contains("result")) {
       const json& r = (*f)["result"];

@@ -122,12 +122,23 @@ void describe_for_fidelity(const std::string& file, const Group& g, json& s) {
           if (tt.text(key)[i] != g.key || tt.text("reading")[i] != "field") continue;
           const double dw = tt.col_or_nan("delta_omega")[i];
           const double w1 = tt.col_or_nan("omega_1")[i], w2 = tt.col_or_nan("omega_2")[i];
+          s["transition_csv"] = true;
+          // a step (granular/sweep/transition.hpp): the transient lies between two sweep
+          // points, and delta_omega is only a bound (older files have no step column)
+          const bool step = tt.has("step") && tt.col("step")[i] == 1.0;
           if (std::isfinite(dw)) {
             s["delta_omega"] = dw;
             s["delta_omega_err"] = std::hypot(half_spacing_at(w1), half_spacing_at(w2));
+            s["delta_omega_is_bound"] = step;
           }
           const double half_err = tt.col_or_nan("omega_half_err")[i];
           const std::string from = tt.has_text("eps_from") ? tt.text("eps_from")[i] : "";
+          if (from == "field step") {
+            s["omega_c_from"] = fmt::format("<C>_t steps between two sweep points: omega_1 = {:.4g}, omega_2 = {:.4g} "
+                                            "(the step construction, transition.csv); error: half the omega spacing "
+                                            "around omega_c",
+                                            w1, w2);
+          }
           if (from.rfind("roll odds", 0) == 0 && std::isfinite(half_err)) {
             s["omega_c_err"] = half_err;
             s["omega_c_from"] = "odds of rolls (transition.csv): the logistic fit's error";

@@ -52,7 +52,7 @@ constexpr std::pair<const char*, const char*> kReadings[] = {{"field", "C_mean"}
 
 nlohmann::json transition_json(const Transition& t) {
   return {{"omega_c_lines", t.omega_c_lines}, {"omega_1", t.omega_1}, {"omega_2", t.omega_2},
-          {"delta_omega", t.delta_omega},     {"omega_cross", t.omega_c}};
+          {"delta_omega", t.delta_omega},     {"omega_cross", t.omega_c},  {"step", t.step}};
 }
 }  // namespace
 
@@ -78,14 +78,19 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
     auto& e = amplitude.try_emplace(r["branch"].get<std::string>(), kNaN).first->second;
     if (std::isfinite(a) && !std::isfinite(e)) e = a;
   }
-  // <C>(omega) per boundary and reading, averaged over seeds; and every run's own S_m, which
-  // tells rolls from none whether they stand or drift (transition.hpp)
+  // <C>(omega) per boundary and reading, averaged over seeds; and every run's own order
+  // parameter, which tells rolls from none (transition.hpp): C* where walls pin the rolls,
+  // S_m where periodic x lets them drift
   std::map<std::string, std::map<std::string, std::map<double, std::pair<double, int>>>> curve;
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> runs;
+  std::map<std::string, const char*> state_column;
   for (const auto& r : rows) {
-    auto& [rw, rc] = runs[r.value("branch", "")];
+    const std::string b = r.value("branch", "");
+    const char* col = state_order_parameter(r.value("boundary", ""));
+    state_column.try_emplace(b, col);
+    auto& [rw, rc] = runs[b];
     rw.push_back(num(r, "omega"));
-    rc.push_back(num(r, "S_m"));
+    rc.push_back(num(r, col));
   }
   for (const auto& r : rows)
     for (const auto& [reading, col] : kReadings) {
@@ -98,7 +103,7 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
   nlohmann::json tr = nlohmann::json::object();
   std::string comments,
       tcsv = "branch,boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,band_hi,"
-             "omega_half,omega_half_err,width,width_err\n";
+             "omega_half,omega_half_err,width,width_err,step,states_by\n";
   std::map<std::string, std::string> boundary_of;
   for (const auto& r : rows) boundary_of[r["branch"].get<std::string>()] = r.value("boundary", "");
   for (const auto& [b, readings] : curve) {
@@ -132,19 +137,23 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
     tb["width_err"] = odds.ok ? odds.width_err : kNaN;
     double wc = kNaN;
     std::string from = "none";
+    const std::string by_column = state_column[b], by = by_column == "S_m" ? "S_m" : "C*";
+    tb["states_by"] = by_column;
     if (odds.ok) {
       wc = odds.omega_half;
-      from = "roll odds (S_m)";
+      from = "roll odds (" + by + ")";
     } else if (band.bistable()) {
       wc = 0.5 * (band.lo + band.hi);
-      from = "bistable band (S_m)";
+      from = "bistable band (" + by + ")";
     } else {
       for (const auto& [src, key] : {std::pair{"field", "omega_c_lines"}, {"time", "omega_c_lines"},
                                      {"field", "omega_cross"}, {"time", "omega_cross"}}) {
         const double v = num(tb[src], key);
         if (std::isfinite(v)) {
           wc = v;
-          from = fmt::format("{} {}", src, std::string(key) == "omega_c_lines" ? "two-line" : "crossing");
+          from = fmt::format("{} {}", src,
+                             std::string(key) == "omega_c_lines" ? (tb[src].value("step", false) ? "step" : "two-line")
+                                                                 : "crossing");
           break;
         }
       }
@@ -154,17 +163,17 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
     tr[b] = tb;
     for (const auto& [reading, col] : kReadings) {
       const auto& t = tb[reading];
-      comments += fmt::format("# {} {} ({}): two-line omega_c = {:.6g} (omega_1 = {:.6g}, omega_2 = {:.6g}, "
-                              "delta_omega = {:.6g}); <C>_t = A omega at {:.6g}; A = {}\n",
-                              b, reading, col, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
-                              num(t, "delta_omega"), num(t, "omega_cross"), A);
+      comments += fmt::format("# {} {} ({}): {} omega_c = {:.6g} (omega_1 = {:.6g}, omega_2 = {:.6g}, "
+                              "delta_omega {} {:.6g}); <C>_t = A omega at {:.6g}; A = {}\n",
+                              b, reading, col, t.value("step", false) ? "step" : "two-line", num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
+                              t.value("step", false) ? "<=" : "=", num(t, "delta_omega"), num(t, "omega_cross"), A);
       tcsv += fmt::format("{},{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},"
-                          "{:.10g},{:.10g}\n",
+                          "{:.10g},{:.10g},{},{}\n",
                           b, boundary_of[b], reading, A, num(t, "omega_c_lines"), num(t, "omega_1"), num(t, "omega_2"),
                           num(t, "delta_omega"), num(t, "omega_cross"),
                           from.rfind(reading, 0) == 0 || band.bistable() ? from : "", num(tb, "band_lo"),
                           num(tb, "band_hi"), num(tb, "omega_half"), num(tb, "omega_half_err"), num(tb, "width"),
-                          num(tb, "width_err"));
+                          num(tb, "width_err"), t.value("step", false) ? 1 : 0, by_column);
     }
     if (band.bistable())
       comments += fmt::format("# {}: runs in either state (rolls or none) from omega = {:.6g} to {:.6g}\n", b,
@@ -253,9 +262,11 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
     h.attr("/transition/" + b, "boundary", t["boundary"].get<std::string>());
     h.attr("/transition/" + b, "omega_c_eps", num(t, "omega_c_eps"));
     h.attr("/transition/" + b, "eps_from", t["eps_from"].get<std::string>());
+    h.attr("/transition/" + b, "states_by", t["states_by"].get<std::string>());
     for (const auto& [reading, col] : kReadings)
       for (const auto& [k, v] : t[reading].items())
-        h.attr("/transition/" + b, std::string(reading) + "_" + k, v.is_number() ? v.get<double>() : kNaN);
+        h.attr("/transition/" + b, std::string(reading) + "_" + k,
+               v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.is_number() ? v.get<double>() : kNaN);
   }
   h.commit();
   return {{"transitions", tr}, {"rows", rows}, {"summary_csv", (out / "summary.csv").string()},

@@ -35,7 +35,7 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
       break;
     }
   }
-  if (n < 6) return t;
+  if (n < 4) return t;
   // Only a real transition counts: a steep middle line between two flatter branches,
   // crossing them in order inside the swept range. Of the splits that describe one, the
   // one with the least total squared residual wins (the unconstrained best can be a split
@@ -55,7 +55,29 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
       w1 = x1;
       w2 = x2;
     }
-  if (!std::isfinite(best)) return t;
+  if (!std::isfinite(best)) {
+    // the step fall-back (transition.hpp): outer lines through [0, k] and [k + 1, n), the
+    // transient through points k and k + 1; the steepest step that describes a transition
+    double steepest = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 1; k + 2 < n; ++k) {
+      // two states, as in state_band: every point below the step a factor 2 under every
+      // point above it (without this any two adjacent points of a noisy line would do)
+      const double below = *std::max_element(C.begin(), C.begin() + k + 1);
+      const double above = *std::min_element(C.begin() + k + 1, C.begin() + n);
+      if (!(below > 0 && above >= 2 * below)) continue;
+      const Line a = fit(omega.subspan(0, k + 1), C.subspan(0, k + 1));
+      const Line b = fit(omega.subspan(k, 2), C.subspan(k, 2));
+      const Line c = fit(omega.subspan(k + 1, n - k - 1), C.subspan(k + 1, n - k - 1));
+      const double x1 = cross(a, b), x2 = cross(b, c);
+      if (!(b.c1 > a.c1 && b.c1 > c.c1 && x1 < x2 && x1 >= omega[0] && x2 <= omega[n - 1])) continue;
+      if (!(b.c1 > steepest)) continue;
+      steepest = b.c1;
+      w1 = x1;
+      w2 = x2;
+    }
+    if (!std::isfinite(steepest)) return t;
+    t.step = true;
+  }
   t.omega_1 = w1;
   t.omega_2 = w2;
   t.delta_omega = t.omega_2 - t.omega_1;
@@ -94,5 +116,7 @@ StateBand state_band(std::span<const double> omega, std::span<const double> C) {
   for (std::size_t i = 0; i < cut; ++i) b.hi = std::max(b.hi, runs[i].second);
   return b;
 }
+
+const char* state_order_parameter(std::string_view boundary) { return boundary == "pbc" ? "S_m" : "C_star"; }
 
 }  // namespace lf::granular::sweep

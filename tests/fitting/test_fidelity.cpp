@@ -67,6 +67,8 @@ TEST(Fidelity, TableFromAHandMadeReport) {
          {"lambda_eps", 0.01}},
         {{"label", "n [dbc]"}, {"boundary", "dbc"}, {"lx", 50.0}, {"omega_c", 33.45}, {"omega_c_err", 0.05}},
         {{"label", "w [pbc]"}, {"boundary", "pbc"}, {"lx", 400.0}, {"omega_c", 33.05}, {"omega_c_err", 0.1}},
+        {{"label", "w [ebc]"}, {"boundary", "ebc"}, {"lx", 400.0}, {"omega_c", 32.75}, {"omega_c_err", 0.25},
+         {"delta_omega", 0.45}, {"delta_omega_err", 0.35}, {"delta_omega_is_bound", true}},
         {{"label", "tiny [ebc]"}, {"boundary", "ebc"}, {"lx", 20.0}, {"omega_c", 36.0}, {"omega_c_err", 0.1}}}},
       {"tau_fits", json::array({json{{"label", "n [ebc]"}, {"xi", 0.48}, {"xi_err", 0.06}}})},
       {"amplitude_fits",
@@ -101,6 +103,17 @@ TEST(Fidelity, TableFromAHandMadeReport) {
   const json& w = find(rows, "omega_c", "w [pbc]");
   EXPECT_EQ(w["box"], "wide");
   EXPECT_EQ(w["agrees"], "yes");
+  // a step between two sweep points bounds delta omega (<= 0.45) without measuring it: the
+  // rule would call 0.45 +- 0.35 "agrees" with 0.29; a bound is not judged, and the note
+  // says the paper's 0.29 lies within it
+  const json& step = find(rows, "delta_omega", "w [ebc]");
+  EXPECT_EQ(step["agrees"], "not judged");
+  EXPECT_DOUBLE_EQ(step["ours"].get<double>(), 0.45);
+  EXPECT_TRUE(step["ours_err"].is_null());
+  EXPECT_NE(step["note"].get<std::string>().find("upper bound"), std::string::npos) << step.dump();
+  EXPECT_NE(step["note"].get<std::string>().find("lies within it"), std::string::npos) << step.dump();
+  // its omega_c is judged by the rule: |32.75 - 33.0| = 0.25 <= 2 sqrt(0.25^2 + 0.1^2) = 0.539
+  EXPECT_EQ(find(rows, "omega_c", "w [ebc]")["agrees"], "yes");
   // l_x = 20 is neither of the paper's boxes: one row saying so, nothing compared
   const json& tiny = find(rows, "box", "tiny [ebc]");
   EXPECT_EQ(tiny["agrees"], "not judged");

@@ -91,6 +91,36 @@ TEST(Transition, ANoisyConvectiveBranchDoesNotHideTheJump) {
   EXPECT_GT(t.delta_omega, 0.0);
 }
 
+// The wide EBC sweep (docs/paper/wide.md, l_x = 400, A = 0.2, 2000 units a point): <C>_t of
+// the time-averaged field, two points below the step and six above. No three disjoint
+// groups describe a transition, so the step construction applies: the initial line through
+// the two Leidenfrost points and the transient line through (32.5, C) and (33, C) meet at
+// 32.5 exactly; the final line is the least-squares line of the six convective points.
+TEST(Transition, AStepBetweenTwoSweepPointsBoundsTheWidth) {
+  const std::vector<double> w{31.5, 32.5, 33, 33.5, 34, 34.5, 35, 36.5};
+  const std::vector<double> c{0.1656588817, 0.1716801194, 1.697623358, 1.734740024,
+                              2.023368284,  2.046414851,  2.226617127, 2.672432853};
+  const auto t = estimate_transition(w, c, 0.2);
+  EXPECT_TRUE(t.step);
+  EXPECT_NEAR(t.omega_1, 32.5, 1e-9);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
+  for (std::size_t k = 2; k < w.size(); ++k) sx += w[k], sy += c[k], sxx += w[k] * w[k], sxy += w[k] * c[k], ++m;
+  const double b3 = (m * sxy - sx * sy) / (m * sxx - sx * sx), a3 = (sy - b3 * sx) / m;
+  const double b2 = (c[2] - c[1]) / (w[2] - w[1]), a2 = c[2] - b2 * w[2];
+  const double w2 = (a3 - a2) / (b2 - b3);
+  EXPECT_NEAR(t.omega_2, w2, 1e-9);
+  EXPECT_GT(w2, 32.5);  // the final line crosses the step inside it: the width is below the spacing
+  EXPECT_LT(w2, 33.0);
+  EXPECT_NEAR(t.delta_omega, w2 - 32.5, 1e-9);
+  EXPECT_NEAR(t.omega_c_lines, 0.5 * (32.5 + w2), 1e-9);
+  // <C>_t stays below A omega (6.3 ... 7.3) everywhere: no crossing
+  EXPECT_TRUE(std::isnan(t.omega_c));
+  // a sweep resolved inside its transient keeps the three disjoint groups (no step)
+  EXPECT_FALSE(estimate_transition(std::vector<double>{30, 31, 32, 32.5, 33.1, 33.25, 33.4, 34, 35, 36, 38},
+                                   std::vector<double>{2.5, 2.55, 2.6, 2.625, 2.85, 3.15, 3.45, 3.7, 3.8, 3.9, 4.1}, 0.1)
+                   .step);
+}
+
 TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
   // the three exact lines of ThreeLinesAndTheCrossing: omega_1 = 33, omega_2 = 33.5; the
   // paper's omega_c is their mean, (33 + 33.5) / 2, whatever A omega does
@@ -122,15 +152,15 @@ TEST(Summary, EpsRefersToTheTwoLineOmegaCWithTheCrossingBeside) {
   std::getline(f, header);
   EXPECT_EQ(header, "branch,boundary,reading,A,omega_c_lines,omega_1,omega_2,delta_omega,omega_cross,eps_from,band_lo,"
                     "band_hi,"
-                    "omega_half,omega_half_err,width,width_err");
+                    "omega_half,omega_half_err,width,width_err,step,states_by");
   std::filesystem::remove_all(dir);
 }
 
 // Bistable runs: below 32.8 every run is in the Leidenfrost state (S_m ~ 0.4), above 33.6
 // every run has rolls (S_m ~ 2-3), between them runs fall in either state. The band is
-// [the first run with rolls, the last without] and eps refers to its centre. Runs are told
-// apart by S_m, not by the time-averaged field's C: here the rolls of 33.2 and 34 drift (as
-// with periodic x), so their C is that of the Leidenfrost state, and they still count as rolls.
+// [the first run with rolls, the last without] and eps refers to its centre. With periodic x
+// runs are told apart by S_m, not by the time-averaged field's C: here the rolls of 33.2 and
+// 34 drift, so their C is that of the Leidenfrost state, and they still count as rolls.
 TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
   const double A = 0.2;
   std::vector<nlohmann::json> rows;
@@ -138,7 +168,7 @@ TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
     const bool drifting = rolls && (w == 33.2 || w == 34.0);
     const double c = (rolls && !drifting ? 0.2 + 0.01 * (w - 33.0) : 0.03 + 0.001 * (w - 30.0)) * A * w;
     const double sm = rolls ? 2.0 + 0.1 * (w - 33.0) : 0.4 + 0.005 * (w - 30.0);
-    rows.push_back({{"omega", w}, {"boundary", "ebc"}, {"seed_index", seed}, {"C_mean", c}, {"C_t_mean", 4.0 * c},
+    rows.push_back({{"omega", w}, {"boundary", "pbc"}, {"seed_index", seed}, {"C_mean", c}, {"C_t_mean", 4.0 * c},
                     {"S_m", sm}});
   };
   for (double w : {30.0, 31.0, 32.0, 32.5}) add(w, 0, false);
@@ -150,14 +180,14 @@ TEST(Summary, BistableRunsGiveTheBandAndItsCentre) {
   for (double w : {33.6, 34.0, 35.0, 36.0, 38.0}) add(w, 0, true);
   // two runs caught part-way (they switched during the run): S_m between the states, no gap
   // of a factor 2 left in the sorted values; each goes to the nearer state (ln S_m)
-  rows.push_back({{"omega", 32.6}, {"boundary", "ebc"}, {"seed_index", 1}, {"C_mean", 0.06 * A * 32.6},
+  rows.push_back({{"omega", 32.6}, {"boundary", "pbc"}, {"seed_index", 1}, {"C_mean", 0.06 * A * 32.6},
                   {"C_t_mean", 0.24 * A * 32.6}, {"S_m", 0.57}});
-  rows.push_back({{"omega", 33.3}, {"boundary", "ebc"}, {"seed_index", 1}, {"C_mean", 0.07 * A * 33.3},
+  rows.push_back({{"omega", 33.3}, {"boundary", "pbc"}, {"seed_index", 1}, {"C_mean", 0.07 * A * 33.3},
                   {"C_t_mean", 0.28 * A * 33.3}, {"S_m", 1.0}});
   const auto dir = std::filesystem::temp_directory_path() / "lf_summary_band_test";
   std::filesystem::remove_all(dir);
   const auto s = lf::granular::sweep::write_summary(rows, A, dir);
-  const auto& t = s["transitions"]["ebc"];
+  const auto& t = s["transitions"]["pbc"];
   EXPECT_DOUBLE_EQ(t["band_lo"].get<double>(), 32.8);
   EXPECT_DOUBLE_EQ(t["band_hi"].get<double>(), 33.55);
   // eps refers to where P(rolls) = 1/2 (roll_odds_test.cpp checks the estimator itself),
@@ -185,4 +215,40 @@ TEST(Transition, StateBandNeedsTwoSeparatedStatesAndAnOverlap) {
   EXPECT_DOUBLE_EQ(j.hi, 31.0);
   // the gap must be a factor 2: 0.1 -> 0.19 is one state
   EXPECT_FALSE(state_band(std::vector<double>{30, 31}, std::vector<double>{0.1, 0.19}).two_states);
+}
+
+// With walls the rolls stand, and C* (the paper's order parameter) tells the states apart;
+// S_m need not (the wide box: a slow mass imbalance dominates S(k)). The rows: the wide EBC
+// sweep's C* and S_m (docs/paper/wide.md). By S_m, Otsu's split would put 34.5 and 36.5
+// (S_m 4.6, 3.7) alone above and 35 (1.2) below: a false bistable band [34.5, 35]. By C* the
+// two states are separated (0.026 below 33, >= 0.257 from 33), so eps comes from the step.
+TEST(Summary, WallsTellTheStatesByCStar) {
+  EXPECT_STREQ(state_order_parameter("ebc"), "C_star");
+  EXPECT_STREQ(state_order_parameter("dbc"), "C_star");
+  EXPECT_STREQ(state_order_parameter("pbc"), "S_m");
+  const double A = 0.2;
+  const std::vector<double> w{31.5, 32.5, 33, 33.5, 34, 34.5, 35, 36.5};
+  const std::vector<double> c{0.1656588817, 0.1716801194, 1.697623358, 1.734740024,
+                              2.023368284,  2.046414851,  2.226617127, 2.672432853};
+  const std::vector<double> sm{0.479, 0.500, 1.053, 1.081, 1.250, 4.615, 1.222, 3.685};
+  std::vector<nlohmann::json> rows;
+  for (std::size_t i = 0; i < w.size(); ++i)
+    rows.push_back({{"omega", w[i]}, {"boundary", "ebc"}, {"C_mean", c[i]}, {"C_star", c[i] / (A * w[i])},
+                    {"C_t_mean", 6.0 + 0.2 * (w[i] - 31.5)}, {"S_m", sm[i]}});
+  const auto S = state_band(w, sm);
+  ASSERT_TRUE(S.bistable());  // the false band the S_m reading would give
+  EXPECT_DOUBLE_EQ(S.lo, 34.5);
+  EXPECT_DOUBLE_EQ(S.hi, 35.0);
+  const auto dir = std::filesystem::temp_directory_path() / "lf_summary_walls_test";
+  std::filesystem::remove_all(dir);
+  const auto s = lf::granular::sweep::write_summary(rows, A, dir);
+  const auto& t = s["transitions"]["ebc"];
+  EXPECT_EQ(t["states_by"], "C_star");
+  EXPECT_TRUE(std::isnan(t["band_lo"].get<double>()));
+  EXPECT_EQ(t["eps_from"], "field step");
+  const auto tr = estimate_transition(w, c, A);
+  EXPECT_DOUBLE_EQ(t["omega_c_eps"].get<double>(), tr.omega_c_lines);
+  EXPECT_GT(tr.omega_c_lines, 32.5);
+  EXPECT_LT(tr.omega_c_lines, 33.0);
+  std::filesystem::remove_all(dir);
 }
