@@ -149,13 +149,17 @@ hid_t file_type(H5Store s) {
 H5Writer::H5Writer(fs::path final_path, H5Mode mode) : final_(std::move(final_path)), mode_(mode) {
   quiet_once();
   partial_ = final_;
-  if (mode_ == H5Mode::Replace) partial_ += ".partial";
+  if (mode_ != H5Mode::Update) partial_ += ".partial";
   if (final_.has_parent_path()) {
     std::error_code ec;
     fs::create_directories(final_.parent_path(), ec);
     if (ec) throw InputError(fmt::format("cannot create directory '{}': {}", final_.parent_path().string(), ec.message()));
   }
-  if (mode_ == H5Mode::Update && fs::exists(final_)) {
+  if (mode_ == H5Mode::Update && !fs::exists(final_)) {
+    mode_ = H5Mode::Create;  // "Create if it does not exist": published at its first whole state
+    partial_ += ".partial";
+  }
+  if (mode_ == H5Mode::Update) {
     file_ = H5Fopen(final_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     if (file_ < 0) throw InputError(fmt::format("cannot open '{}' for writing (not an HDF5 file?)", final_.string()));
     return;
@@ -594,13 +598,22 @@ void H5Writer::flush() {
   if (mode_ != H5Mode::Replace) give_back_reserve(file_);
 }
 
+void H5Writer::publish() {
+  if (mode_ != H5Mode::Create || partial_ == final_ || file_ < 0) return;
+  flush();
+  std::error_code ec;
+  fs::rename(partial_, final_, ec);
+  if (ec) throw RunError(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
+  partial_ = final_;
+}
+
 void H5Writer::commit() {
   if (committed_) return;
   if (mode_ != H5Mode::Replace) flush();
   check(H5Fclose(file_), "close " + partial_.string());
   file_ = -1;
   committed_ = true;
-  if (mode_ != H5Mode::Replace) return;  // the file itself was written
+  if (partial_ == final_) return;  // the file itself was written (Update, or Create published)
   committed_ = false;
   std::error_code ec;
   fs::rename(partial_, final_, ec);

@@ -14,8 +14,8 @@
 // Every array is stored chunked with shuffle + deflate and the Fletcher32 checksum, so a
 // damaged chunk fails to read (H5Reader names the dataset) instead of reading as values.
 //
-// H5Mode::Update keeps one file (a run file) open across its checkpoints, with no
-// *.partial: dataset()/scale() of an existing name with the same shape overwrite it in
+// H5Mode::Create and H5Mode::Update keep one file (a run file) open across its checkpoints;
+// Create writes *.partial until publish(), Update writes the file itself: dataset()/scale() of an existing name with the same shape overwrite it in
 // place, and append()/append_scale() extend series along their first, unlimited axis,
 // so a checkpoint writes only what changed since the last one.
 #include <cstdint>
@@ -32,7 +32,9 @@ namespace lf {
 enum class H5Store { F64, F32, I64 };
 enum class H5Mode {
   Replace,  // write DIR/NAME.partial, rename on commit()
-  Create,   // create (truncate) the file itself, keep it open for updates
+  Create,   // write DIR/NAME.partial and keep it open for updates; publish() (or commit())
+            // renames it to DIR/NAME once it holds something whole, so a process killed
+            // before that leaves no DIR/NAME that cannot be read
   Update,   // open an existing file read-write (Create if it does not exist)
 };
 
@@ -98,10 +100,15 @@ class H5Writer {
   // flush() gives back what was not used.
   void reserve(std::uint64_t bytes);
   void flush();
-  // Close and atomically rename *.partial to the final name.
+  // Close and atomically rename *.partial to the final name (Replace, and Create when not
+  // published yet).
   void commit();
+  // Create: flush, then rename *.partial to the final name, with the file kept open (the
+  // writes that follow go to the same file). Does nothing once done, or in Update mode.
+  void publish();
 
   const std::filesystem::path& path() const { return final_; }
+  // where the bytes are now: *.partial until commit() or publish(), then the final name
   const std::filesystem::path& partial_path() const { return partial_; }
 
  private:

@@ -167,6 +167,10 @@ void write_run_file(H5Writer& out, const Simulation& sim, Sample final_state,
                  ? fmt::format("the disk is full ({} bytes free)", space.available)
                  : fmt::format("{:.3g} GB are free, so a file-size limit (ulimit -f), a quota or an I/O error",
                                static_cast<double>(space.available) / 1e9);
+    if (out.partial_path() != out.path())  // not published: no whole checkpoint yet (H5Writer::publish)
+      throw RunError(fmt::format("{}: cannot write the run file ({}); {}. No checkpoint was written yet (the data "
+                                 "so far is in {}): start the run again once the cause is removed",
+                                 out.path().string(), e.what(), cause, out.partial_path().string()));
     throw RunError(fmt::format("{}: cannot write the run file ({}); {}. Its last whole checkpoint is kept: "
                                "continue with `leidenfrost granular run --resume {}` once the cause is removed",
                                out.path().string(), e.what(), cause, out.path().string()));
@@ -200,6 +204,10 @@ RunResult drive_run(const Scene& scene, Simulation& sim, const RunOptions& opt, 
   auto save = [&](bool complete) {
     const std::uint64_t room = checkpoint_room(sizes, std::max<std::size_t>(out.series_lengths().size(), 32), sim.time() - last_write);
     write_run_file(out, sim, sim.sample(), observers, complete, t_end, room);
+    // RUN.h5 appears under its name only now, holding a whole checkpoint: a process killed
+    // before (even stopped before HDF5 wrote its first metadata) leaves RUN.h5.partial, and
+    // a sweep starts that point afresh instead of failing on an unreadable RUN.h5
+    out.publish();
     last_write = sim.time();
   };
   while (sim.time() < t_end) {

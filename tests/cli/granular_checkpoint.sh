@@ -174,6 +174,12 @@ for extra_kb in $(seq 0 128 8192); do
   [[ $rc -eq 1 ]] || fail "disk full at $((whole_kb + extra_kb)) kB: exit $rc, expected 1 ($(cat "$W/err"))"
   grep -q "full/RUN.h5: cannot write the run file" "$W/err" || fail "disk full: message $(cat "$W/err")"
   grep -q "GB are free, so a file-size limit" "$W/err" || fail "a file-size limit on a disk with room is not told from a full disk: $(cat "$W/err")"
+  # before the first whole checkpoint the file is RUN.h5.partial, and there is no RUN.h5
+  if [[ ! -e "$W/full/RUN.h5" ]]; then
+    [[ -e "$W/full/RUN.h5.partial" ]] || fail "disk full before a checkpoint: neither RUN.h5 nor RUN.h5.partial"
+    grep -q "No checkpoint was written yet" "$W/err" || fail "disk full before a checkpoint: message $(cat "$W/err")"
+    continue
+  fi
   $PY -c "import h5py; h5py.File('$W/full/RUN.h5', 'r')" 2> /dev/null || fail "disk full at $((whole_kb + extra_kb)) kB left an unreadable file"
   if $PY -c "import h5py,sys; sys.exit(0 if 'checkpoint' in h5py.File('$W/full/RUN.h5', 'r') else 1)"; then
     "$LF" granular run --resume "$W/full/RUN.h5" --duration 4 --quiet || fail "disk full: the last checkpoint is not intact"

@@ -67,7 +67,7 @@ TEST(H5Append, SameShapeIsOverwrittenInPlaceOtherShapeReplaced) {
     std::vector<double> v(1000, 1.0);
     w.dataset("a", v, {"i"}, "", "a");
     w.flush();
-    size_after_first = fs::file_size(f);
+    size_after_first = fs::file_size(w.partial_path());
     for (int k = 0; k < 20; ++k) {  // 20 rewrites: the file must not grow by 20 copies
       v.assign(1000, static_cast<double>(k));
       w.dataset("a", v, {"i"}, "", "a");
@@ -126,4 +126,46 @@ TEST(H5Append, AByteChangedOnDiskFailsTheChecksumAndNamesTheDataset) {
     EXPECT_NE(m.find("/group/x"), std::string::npos) << m;
     EXPECT_NE(m.find("damaged"), std::string::npos) << m;
   }
+}
+
+// A run file (H5Mode::Create) is written as NAME.partial until it holds something whole:
+// a process killed before then leaves no NAME to be read as a damaged run (a sweep point
+// stopped before HDF5 wrote its first metadata left an 8 KB RUN.h5 that no reader could
+// open, and the sweep failed that point at every restart). publish() renames it in place;
+// the writes after it go to the published file.
+TEST(H5Append, ACreatedFileAppearsUnderItsNameOnlyWhenPublished) {
+  const fs::path f = fresh("lf_test_h5_publish.h5");
+  const fs::path partial = fs::path(f.string() + ".partial");
+  fs::remove(partial);
+  {
+    lf::H5Writer w(f, lf::H5Mode::Create);
+    w.append_scale("t", {0.0, 1.0}, "s", "time");
+    w.flush();
+    EXPECT_FALSE(fs::exists(f));
+    EXPECT_TRUE(fs::exists(partial));
+    // destroyed without publish or commit: as a killed process leaves it
+  }
+  EXPECT_FALSE(fs::exists(f));
+  {
+    lf::H5Writer w(f, lf::H5Mode::Create);  // starts afresh over the stale .partial
+    w.append_scale("t", {0.0, 1.0}, "s", "time");
+    w.publish();
+    EXPECT_TRUE(fs::exists(f));
+    EXPECT_FALSE(fs::exists(partial));
+    EXPECT_EQ(w.partial_path(), f);
+    w.append_scale("t", {2.0}, "s", "time");
+    w.publish();  // once only: nothing happens
+    w.commit();
+  }
+  EXPECT_EQ(lf::H5Reader(f).real("t"), (std::vector<double>{0, 1, 2}));
+  // Update of a missing file creates it the same way
+  fs::remove(f);
+  {
+    lf::H5Writer w(f, lf::H5Mode::Update);
+    w.append_scale("t", {5.0}, "s", "time");
+    EXPECT_FALSE(fs::exists(f));
+    w.commit();
+  }
+  EXPECT_EQ(lf::H5Reader(f).real("t"), (std::vector<double>{5}));
+  EXPECT_FALSE(fs::exists(partial));
 }
