@@ -27,6 +27,8 @@ const std::vector<SummaryColumn>& sweep_summary_columns() {
       {"tau_v_resolved", T::Integer, "1", "1 when the fitted tail falls by 1/e inside the fit window"},
       {"k_c", T::Real, "1/d", "position of the maximum of S(k) (continuous k)"},
       {"k_c_err", T::Real, "1/d", "error of k_c (blocks)"},
+      {"k_c_edge", T::Integer, "1",
+       "1 when the maximum of S(k) is the lowest k searched (k_min): S(k) rises towards long waves, no interior peak"},
       {"S_m", T::Real, "1", "S(k_c), the structure factor maximum"},
       {"S_m_err", T::Real, "1", "error of S_m (blocks)"},
       {"A_c_mean", T::Real, "1", "<A_c>_t, mode k_c of v_z(x, t)/omega, time mean kept (the analysis's reading)"},

@@ -97,10 +97,16 @@ def fig_lambda_sigma(d, save):
     for i, e in enumerate(ls):
         S, L, Le = _arr(e["Sigma"]), _arr(e["lambda"]), _arr(e["lambda_err"])
         lab = f"{e['sweep']} [{e['branch']}]"
-        ax.errorbar(S, L, yerr=np.where(np.isfinite(Le), Le, 0), fmt="o", ms=4, capsize=2,
-                    color=f"C{i}", label=lab)
+        if S.size:
+            ax.errorbar(S, L, yerr=np.where(np.isfinite(Le), Le, 0), fmt="o", ms=4, capsize=2,
+                        color=f"C{i}", label=lab)
+        Se = _arr(e.get("Sigma_edge", []))
+        if Se.size:  # no peak in S(k): no wavelength to draw; marked along the top
+            ax.plot(Se, np.full(Se.size, 1.0), "o", mfc="none", color=f"C{i}",
+                    transform=ax.get_xaxis_transform(), clip_on=False,
+                    label=f"{lab}: S(k) without a peak (left out)")
         f = e.get("fit", {})
-        if "b" in f:
+        if "b" in f and S.size:
             s = np.linspace(S.min(), S.max(), 20)
             ax.plot(s, f["a"] + f["b"] * s, "--", color=f"C{i}",
                     label=rf"$\lambda_c = {f['a']:.3g} + ({f['b']:.3g} \pm {f['b_err']:.2g})\,\Sigma$")

@@ -155,13 +155,20 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
       const std::string box = std::isfinite(lx) ? paper_box(lx) : box_fallback;
       const std::string label = e.value("sweep", "") + " [" + e.value("branch", "") + "]";
       const json& f = e["fit"];
+      const std::size_t n_edge = e.value("Sigma_edge", json::array()).size();
+      const std::string edge_note =
+          n_edge ? fmt::format("; {} point(s) above threshold left out: their S(k) has no peak (its maximum is the "
+                               "lowest k searched, k_c_edge)",
+                               n_edge)
+                 : "";
       json x = row("d lambda_c / d Sigma", box.empty() ? fmt::format("l_x = {}", lx) : box, e.value("branch", ""),
                    label, kNaN, kNaN, num(f, "b"), num(f, "b_err"),
-                   f.contains("error") ? f["error"].get<std::string>()
-                                       : fmt::format("lambda_c = 1/k_c against Sigma = A^2 omega^2 over the {} points "
-                                                     "above threshold; verdict: the slope is positive by two errors "
-                                                     "(the paper gives a linear growth, no number)",
-                                                     num(f, "n")));
+                   (f.contains("error") ? f["error"].get<std::string>()
+                                        : fmt::format("lambda_c = 1/k_c against Sigma = A^2 omega^2 over the {} points "
+                                                      "above threshold; verdict: the slope is positive by two errors "
+                                                      "(the paper gives a linear growth, no number)",
+                                                      num(f, "n"))) +
+                       edge_note);
       x["paper"] = "grows linearly";
       const double b = num(f, "b"), be = num(f, "b_err");
       x["agrees"] = !(std::isfinite(b) && std::isfinite(be)) ? "not judged" : (b - 2 * be > 0 ? "yes" : "no");

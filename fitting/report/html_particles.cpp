@@ -37,16 +37,18 @@ void width_sections(Page& pg, const json& d, const std::map<std::string, std::st
     pg.figure(figs, "lambda_sigma",
               "&lambda;<sub>c</sub> = 1/k<sub>c</sub> above threshold against the shaking strength &Sigma; = "
               "A<sup>2</sup>&omega;<sup>2</sup>, with a straight line fitted (GSL, weighted by the block errors "
-              "of k<sub>c</sub>). The paper's Fig. komega inset shows the linear growth for the wide box.");
+              "of k<sub>c</sub>). The paper's Fig. komega inset shows the linear growth for the wide box. Open "
+              "markers at the top: runs whose S(k) has no peak (its maximum is the lowest k searched), left out of "
+              "the fit.");
     std::vector<std::vector<std::string>> rows;
     for (const auto& e : d["lambda_sigma"]) {
       const json& f = e["fit"];
       rows.push_back({html_escape(e.value("sweep", "") + " [" + e.value("branch", "") + "]"), num(e.value("lx", json())),
-                      num(json(e["Sigma"].size())),
+                      num(json(e["Sigma"].size())), num(json(e.value("Sigma_edge", json::array()).size())),
                       f.contains("error") ? html_escape(f["error"].get<std::string>()) : pm(f, "a"),
                       f.contains("error") ? "" : pm(f, "b"), f.contains("chi2") ? num(f["chi2"]) : ""});
     }
-    pg.table({"sweep", "l<sub>x</sub>", "points (&epsilon; &gt; 0)", "a", "b (d&lambda;<sub>c</sub>/d&Sigma;)",
+    pg.table({"sweep", "l<sub>x</sub>", "points (&epsilon; &gt; 0)", "left out (no peak)", "a", "b (d&lambda;<sub>c</sub>/d&Sigma;)",
               "&chi;<sup>2</sup>"},
              rows);
   }

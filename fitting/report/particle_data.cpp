@@ -127,18 +127,26 @@ void gather_lambda_sigma(const Scene& sc, json& out) {
       if (lx.empty() || !(lx[0] >= 200.0)) continue;
       json e{{"sweep", fs::path(file).parent_path().filename().string()}, {"branch", b}, {"file", file},
              {"lx", lx[0]}};
-      std::vector<double> S, L, Le;
+      const auto edge = g.col_or_nan("k_c_edge");
+      std::vector<double> S, L, Le, S_edge;
       bool all_err = true;
       for (std::size_t i = 0; i < g.rows(); ++i) {
         if (!(eps[i] > 0) || !(kc[i] > 0)) continue;
         const double a = std::isfinite(A[i]) ? A[i] : sc.real("drive.A");
+        // a maximum on the lowest k searched is no roll wavelength (k_c_edge): left out of
+        // the fit, and listed
+        if (edge[i] == 1.0) {
+          S_edge.push_back(a * a * w[i] * w[i]);
+          continue;
+        }
         S.push_back(a * a * w[i] * w[i]);
         L.push_back(1.0 / kc[i]);
         const double err = kce[i] / (kc[i] * kc[i]);
         Le.push_back(err);
         if (!(err > 0) || !std::isfinite(err)) all_err = false;
       }
-      if (S.empty()) continue;
+      e["Sigma_edge"] = S_edge;
+      if (S.empty() && S_edge.empty()) continue;
       e["Sigma"] = S;
       e["lambda"] = L;
       e["lambda_err"] = Le;

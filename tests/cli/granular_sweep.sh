@@ -94,7 +94,7 @@ assert sorted((t["branch"], t["A"]) for t in tr if t["reading"] == "field") == [
     ("ebc drive.amplitude=0.1", "0.1"), ("ebc drive.amplitude=0.2", "0.2")], tr
 # the registry's columns (common/summary_columns.cpp), the paper's quantities among them
 cols = ("omega,eps,boundary,branch,seed,seed_index,amplitude,lx,C_mean,C_err,C_star,C_star_err,C_t_mean,C_t_err,C_t_star,"
-        "C_t_star_err,tau_v,tau_v_err,tau_v_resolved,k_c,k_c_err,S_m,S_m_err,A_c_mean,A_c_err,A_c_std,A_c_tau,"
+        "C_t_star_err,tau_v,tau_v_err,tau_v_resolved,k_c,k_c_err,k_c_edge,S_m,S_m_err,A_c_mean,A_c_err,A_c_std,A_c_tau,"
         "A_col_mean,A_flux_mean,A_height_mean,A_lx_mean,A_w_mean,A_w_err,lfo_frequency,t,wall_seconds,events").split(",")
 lines = [l for l in open(f"{d}/full/summary.csv") if not l.startswith("#")]
 rows = list(csv.DictReader(lines))

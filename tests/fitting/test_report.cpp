@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -141,4 +143,39 @@ TEST(Report, MissingMatplotlibIsARunError) {
   EXPECT_THROW(build_report(sc, in.dir / "out", "test"), RunError);
   EXPECT_FALSE(fs::exists(in.dir / "out" / "report.html"));
   fs::remove_all(in.dir);
+}
+
+// lambda_c at threshold is the peak "at the transition point" approached from below (the
+// peak's "appearance and steady increase", Sec. sec:StaticStructure): the nearest eps <= 0
+// point whose S(k) maximum is a peak, not the lowest k searched (k_c_edge = 1). lambda_c(Sigma)
+// leaves such points out and lists them. A wide sweep with omega_c = 32.5 and A = 0.2:
+// lambda = 20 + 0.5 Sigma exactly at 33, 35, 36; 32 and 34 are edge maxima.
+TEST(Report, LambdaAtThresholdAndAgainstSigmaSkipMaximaWithoutAPeak) {
+  const fs::path dir = fs::temp_directory_path() / ("lf_report_lambda_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path sweep = dir / "summary.csv";
+  auto lam = [](double w) { return 20.0 + 0.5 * 0.04 * w * w; };
+  {
+    std::ofstream f(sweep);
+    f.precision(17);
+    f << "omega,eps,boundary,branch,amplitude,lx,k_c,k_c_err,k_c_edge\n";
+    const std::vector<std::tuple<double, double, int>> pts{
+        {31, 1 / 45.0, 0}, {32, 0.01, 1}, {33, 1 / lam(33), 0}, {34, 0.01, 1}, {35, 1 / lam(35), 0}, {36, 1 / lam(36), 0}};
+    for (const auto& [w, k, edge] : pts)
+      f << w << "," << (w - 32.5) / 32.5 << ",ebc,ebc,0.2,400," << k << "," << 1e-4 << "," << edge << "\n";
+  }
+  const Scene sc = Scene::defaults(report_schema(), {"inputs.sweeps=[\"" + sweep.string() + "\"]", "fit.bootstrap=0"});
+  const auto d = gather_report_data(sc);
+  ASSERT_EQ(d["sweeps"].size(), 1u);
+  // 32 is nearer threshold but its maximum is an edge; 33 is as near but above: 31 it is
+  EXPECT_NEAR(d["sweeps"][0]["lambda_c"].get<double>(), 45.0, 1e-9);
+  EXPECT_LT(d["sweeps"][0]["lambda_eps"].get<double>(), 0.0);
+  ASSERT_EQ(d["lambda_sigma"].size(), 1u);
+  const auto& e = d["lambda_sigma"][0];
+  EXPECT_EQ(e["Sigma"].size(), 3u);
+  ASSERT_EQ(e["Sigma_edge"].size(), 1u);  // 34 (32 is below threshold)
+  EXPECT_NEAR(e["Sigma_edge"][0].get<double>(), 0.04 * 34 * 34, 1e-9);
+  EXPECT_NEAR(e["fit"]["b"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(e["fit"]["a"].get<double>(), 20.0, 1e-6);
+  fs::remove_all(dir);
 }

@@ -181,6 +181,15 @@ TEST(RunAnalysis, KcSearchedFromKminFindsTheShorterPeak) {
   EXPECT_NEAR(from.summary["k_c"].get<double>(), 4.0 / 50.0, 0.1 / (8 * 50.0));
   EXPECT_DOUBLE_EQ(from.summary["k_min"].get<double>(), 2.5 / 50.0);
   EXPECT_LT(from.summary["S_m"].get<double>(), whole.summary["S_m"].get<double>());
+  EXPECT_EQ(whole.summary["k_c_edge"].get<int>(), 0);
+  EXPECT_EQ(from.summary["k_c_edge"].get<int>(), 0);
+  // from k_min = 1.5/50 the search starts on the falling flank of the 1/50 peak: a box
+  // harmonic's transform between harmonics is |sinc|^2, 9 x (2/pi)^2 = 3.6 at half a step,
+  // above the 4/50 peak's 1.5^2 = 2.25, so the maximum is the lowest k searched: no peak
+  o.k_min = 1.5 / 50.0;
+  const auto flank = analysis::analyze_run(path, o);
+  EXPECT_EQ(flank.summary["k_c_edge"].get<int>(), 1);
+  EXPECT_NEAR(flank.summary["k_c"].get<double>(), 1.5 / 50.0, 1e-12);
   o.k_min = 0.2;  // above k_max = 0.1
   EXPECT_THROW((void)analysis::analyze_run(path, o), lf::InputError);
   std::filesystem::remove(path);
