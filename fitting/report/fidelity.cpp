@@ -142,7 +142,10 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
     if (std::isfinite(lam)) {
       add("lambda_c", lam, lam_err, fmt::format("1/k_c at the point nearest threshold (eps = {:.3g})", num(s, "lambda_eps")));
       if (std::isfinite(lx))
-        add("n_c", 2 * lx / lam, 2 * lx * lam_err / (lam * lam), "n_c = 2 l_x / lambda_c");
+        add("n_c", 2 * lx / lam, 2 * lx * lam_err / (lam * lam),
+            box == "wide" ? "n_c = 2 l_x / lambda_c; the paper's 8 is not its own n_c = 2 l_x / lambda_c^* = 16 "
+                            "(l_x = 400, lambda_c^* ~ 50) but l_x / lambda_c^*, the number of roll pairs"
+                          : "n_c = 2 l_x / lambda_c");
     }
   }
   // lambda_c(Sigma): the paper states a linear growth in the wide box ("lambda_c scales

@@ -22,7 +22,10 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 // Fig. fig:Amplitude: "fits given by the Swift-Hohenberg model with a stochastic term ...
 // with noise level eta = 0.0001" (no error stated).
 // Sec. sec:StaticStructure: "lambda_c^* ~ 50 ... Notice that this corresponds to n_c = 2 for
-// the narrow container, and n_c = 8 for the wide container." (no error stated)
+// the narrow container, and n_c = 8 for the wide container." (no error stated). The paper's
+// own definition, n_c = 2 l_x / lambda_c (Sec. sec:ConvectionIntensity), with lambda_c^* ~ 50
+// gives 2 for l_x = 50 but 16 for l_x = 400: the stated 8 is l_x / lambda_c, the number of
+// roll pairs. The table compares with the stated 8 and says so in the row's note.
 const std::vector<PaperValue> kValues = {
     {"omega_c", "narrow", "ebc", 33.4, 0.1, "Sec. ConvectionIntensity"},
     {"omega_c", "narrow", "pbc", 33.4, 0.1, "Sec. ConvectionIntensity"},
