@@ -40,8 +40,10 @@ std::vector<std::string> profile_sets(const Scene& plan, const std::string& prof
       sets.push_back(fmt::format("sweep.near.seeds={}", std::min<std::int64_t>(k, n)));
   }
   if (const auto k = static_cast<std::size_t>(plan.integer(prof + ".omega_stride")); k > 1) {
-    sets.push_back("sweep.omega=" + list_literal(every_kth(raw.real_list("sweep.omega"), k)));
-    sets.push_back("sweep.near.omega=" + list_literal(every_kth(raw.real_list("sweep.near.omega"), k)));
+    // the n(x,t) figure's frequency stays, so that every box width has its run there
+    const std::vector<double> keep{plan.real("report.spacetime_omega")};
+    sets.push_back("sweep.omega=" + list_literal(every_kth(raw.real_list("sweep.omega"), k, keep)));
+    sets.push_back("sweep.near.omega=" + list_literal(every_kth(raw.real_list("sweep.near.omega"), k, keep)));
   }
   return sets;
 }
@@ -50,11 +52,12 @@ std::string stem_of(const fs::path& f) { return f.stem().string(); }
 
 }  // namespace
 
-std::vector<double> every_kth(const std::vector<double>& v, std::size_t k) {
+std::vector<double> every_kth(const std::vector<double>& v, std::size_t k, const std::vector<double>& keep) {
   if (k <= 1 || v.size() <= 2) return v;
   std::vector<double> out;
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (i % k == 0 || i + 1 == v.size()) out.push_back(v[i]);
+    if (i % k == 0 || i + 1 == v.size() || std::find(keep.begin(), keep.end(), v[i]) != keep.end())
+      out.push_back(v[i]);
   return out;
 }
 

@@ -6,7 +6,7 @@
 // Profiles. The sweep and scene files are the full-length runs. A profile shortens them
 // without editing them: quick.duration replaces every point's run.duration, quick.transient
 // its observe.transient, quick.seeds caps the seeds, quick.omega_stride keeps every k-th
-// frequency (the first and last always). The full profile's keys are 0 by default: the files
+// frequency (the first and last always, and the n(x,t) figure's report.spacetime_omega). The full profile's keys are 0 by default: the files
 // as written. Point seeds do not depend on the profile (granular/sweep/sweep_plan.hpp), so a
 // quick point is the first stretch of the same trajectory as its full-length twin.
 #include <filesystem>
@@ -52,7 +52,8 @@ struct PaperPlan {
 PaperPlan load_paper_plan(const std::filesystem::path& file, const std::string& profile,
                           const std::vector<std::string>& sets, const std::filesystem::path& out);
 
-// Every k-th element of `v`, with the first and the last always kept (k = 1: all of `v`).
-std::vector<double> every_kth(const std::vector<double>& v, std::size_t k);
+// Every k-th element of `v`, with the first and the last always kept, and every element equal
+// to one of `keep` (k = 1: all of `v`).
+std::vector<double> every_kth(const std::vector<double>& v, std::size_t k, const std::vector<double>& keep = {});
 
 }  // namespace lf::pipeline

@@ -34,6 +34,24 @@ TEST(PaperPlan, EveryKthKeepsTheEnds) {
   EXPECT_EQ(lf::pipeline::every_kth(v, 3), (std::vector<double>{1, 4, 7}));
   EXPECT_EQ(lf::pipeline::every_kth(v, 4), (std::vector<double>{1, 5, 7}));
   EXPECT_EQ(lf::pipeline::every_kth({1, 2}, 5), (std::vector<double>{1, 2}));
+  EXPECT_EQ(lf::pipeline::every_kth(v, 3, {5.0, 9.0}), (std::vector<double>{1, 4, 5, 7}));  // 9 is not in v
+}
+
+// The quick profile's stride keeps the n(x,t) figure's frequency in every sweep that has it,
+// so the figure shows each box width (it showed two: narrow EBC's omega = 35 was dropped)
+TEST(PaperPlan, QuickStrideKeepsTheSpacetimeFrequency) {
+  const auto full = lf::pipeline::load_paper_plan(kSrc / "configs/paper/paper.toml", "full", {}, "/tmp/x");
+  const auto quick = lf::pipeline::load_paper_plan(kSrc / "configs/paper/paper.toml", "quick", {}, "/tmp/x");
+  const double w = quick.scene.real("report.spacetime_omega");
+  ASSERT_EQ(full.sweeps.size(), quick.sweeps.size());
+  for (std::size_t i = 0; i < full.sweeps.size(); ++i) {
+    auto has = [&](const auto& s) {
+      for (const auto& pt : s.plan.points)
+        if (pt.omega == w) return true;
+      return false;
+    };
+    EXPECT_EQ(has(quick.sweeps[i]), has(full.sweeps[i])) << full.sweeps[i].name;
+  }
 }
 
 TEST(PaperPlan, QuickProfileShortensEverySweepPoint) {
