@@ -89,6 +89,18 @@ std::vector<Group> sweep_groups(const std::string& file, const DataTable& t) {
 // What the fidelity table (fidelity.hpp) needs of a sweep beyond its columns: its boundary
 // and box, the error of omega_c, delta omega from the transition.csv written beside the
 // summary, and lambda_c = 1/k_c at the point nearest threshold.
+// A branch whose sweep found no transition in its range has eps = NaN on every row (a
+// continuation branch going down that keeps its rolls to the lowest omega: hysteresis).
+bool has_omega_c(const DataTable& t) {
+  if (!t.has("eps")) return true;  // eps is not the fit's abscissa then: amplitude_data says so
+  for (double e : t.col("eps"))
+    if (std::isfinite(e)) return true;
+  return false;
+}
+constexpr const char* kNoOmegaC =
+    "no omega_c in this branch: its sweep found no transition in the omega range it covers (transition.csv: "
+    "eps_from none), so there is no eps to fit against";
+
 void describe_for_fidelity(const std::string& file, const Group& g, json& s) {
   const DataTable& t = g.table;
   if (t.has_text("boundary") && t.rows()) s["boundary"] = t.text("boundary").front();
@@ -253,6 +265,8 @@ void gather_sweeps(const Scene& sc, json& out) {
           if (free_scale && fits.size() && fits.back().value("free_scale", false)) continue;
           json f{{"label", g.label + (free_scale ? " (free scale a = s A_c)" : "")}, {"free_scale", free_scale}};
           try {
+            if (!has_omega_c(g.table) && !sc.boolean("fit.free_omega_c") && !(sc.real("fit.omega_c") > 0))
+              throw InputError(kNoOmegaC);
             DataSelection sel;
             FitOptions fo;
             fo.free_omega_c = sc.boolean("fit.free_omega_c");
@@ -315,6 +329,7 @@ void gather_sweeps(const Scene& sc, json& out) {
         p["y"] = y;
         p["y_err"] = ye;
         try {
+          if (!has_omega_c(g.table)) throw InputError(kNoOmegaC);
           const auto pl = fit_power_law(ex, y, errs ? ye : std::vector<double>{});
           p["xi"] = pl.xi;
           p["xi_err"] = pl.xi_err;

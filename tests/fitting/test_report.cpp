@@ -179,3 +179,26 @@ TEST(Report, LambdaAtThresholdAndAgainstSigmaSkipMaximaWithoutAPeak) {
   EXPECT_NEAR(e["fit"]["a"].get<double>(), 20.0, 1e-6);
   fs::remove_all(dir);
 }
+
+// A branch without a transition in its range (eps NaN on every row: a continuation going down
+// that keeps its rolls to its lowest omega) has nothing to fit against eps; the page says so
+// instead of failing on the first row.
+TEST(Report, ABranchWithoutOmegaCSaysSo) {
+  const fs::path dir = fs::temp_directory_path() / ("lf_report_no_wc_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path sweep = dir / "summary.csv";
+  {
+    std::ofstream f(sweep);
+    f << "omega,eps,boundary,branch,A_c_mean,A_c_err,tau_v,tau_v_err\n";
+    for (double w : {32.0, 33.0, 34.0, 35.0}) f << w << ",nan,ebc,ebc down," << 0.01 * (w - 31) << ",0.001,5,0.5\n";
+  }
+  const Scene sc = Scene::defaults(report_schema(), {"inputs.sweeps=[\"" + sweep.string() + "\"]", "fit.bootstrap=0"});
+  const auto d = gather_report_data(sc);
+  ASSERT_FALSE(d["amplitude_fits"].empty());
+  EXPECT_NE(d["amplitude_fits"][0].value("error", "").find("no omega_c in this branch"), std::string::npos)
+      << d["amplitude_fits"][0].dump();
+  ASSERT_FALSE(d["tau_fits"].empty());
+  EXPECT_NE(d["tau_fits"][0].value("error", "").find("no omega_c in this branch"), std::string::npos)
+      << d["tau_fits"][0].dump();
+  fs::remove_all(dir);
+}
