@@ -35,12 +35,16 @@ json row(const std::string& quantity, const std::string& box, const std::string&
           {"note", note}};
 }
 
-// The fit of `label` in the paper's convention (a = A_c), or nullptr.
+// The fit of `label` in the paper's convention (a = A_c), or with the free scale (a = s A_c,
+// labelled "<label> (free scale ...)"), or nullptr.
 // (pointers into d: d.value() would return a copy)
-const json* fit_of(const json& d, const std::string& label) {
+const json* fit_of(const json& d, const std::string& label, bool free_scale = false) {
   if (!d.contains("amplitude_fits")) return nullptr;
-  for (const auto& f : d["amplitude_fits"])
-    if (f.value("label", "") == label && !f.value("free_scale", false)) return &f;
+  for (const auto& f : d["amplitude_fits"]) {
+    const std::string l = f.value("label", "");
+    if (f.value("free_scale", false) != free_scale) continue;
+    if (free_scale ? l.rfind(label + " (free scale", 0) == 0 : l == label) return &f;
+  }
   return nullptr;
 }
 const json* tau_of(const json& d, const std::string& label) {
@@ -91,8 +95,10 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
                          "the paper's boxes are l_x = 50 and 400: no paper value to compare"));
       continue;
     }
-    auto add = [&](const std::string& q, double ours, double ours_err, const std::string& note) {
-      const PaperValue* p = paper_value(q, box, boundary);
+    // q: the row's quantity; its paper value is that of `key` (q itself unless given)
+    auto add = [&](const std::string& q, double ours, double ours_err, const std::string& note,
+                   const std::string& key = "") {
+      const PaperValue* p = paper_value(key.empty() ? q : key, box, boundary);
       if (!p) {
         rows.push_back(row(q, box, boundary, label, kNaN, kNaN, ours, ours_err, box_note + "the paper states none"));
         return;
@@ -136,6 +142,21 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
         x["ours"] = pref;
         x["agrees"] = pref == "quintic" ? "yes" : "no";
         rows.push_back(x);
+      }
+    }
+    // The same with the amplitude's scale free: the paper's sigma is that of its normal form,
+    // whose amplitude a is A_c up to a scale the paper does not state; our A_c lies 7-25x
+    // below that form's scale (docs/validation/paper/), so sigma in the paper's convention
+    // cannot agree. With a = s A_c and s fitted, sigma rests on the shape of <A_c>(eps) alone.
+    if (const json* f = fit_of(d, label, true); f && f->contains("result")) {
+      const json& r = (*f)["result"];
+      if (r.contains("quintic")) {
+        const json& q = r["quintic"];
+        add("sigma (free scale)", num(q, "sigma"), num(q, "sigma_err"),
+            fmt::format("quintic fit of a = s A_c, s = {:.3g} fitted: the paper does not state the scale between "
+                        "its a and A_c",
+                        num(q, "scale")),
+            "sigma");
       }
     }
     const double lam = num(s, "lambda_c"), lam_err = num(s, "lambda_c_err");

@@ -77,7 +77,10 @@ TEST(Fidelity, TableFromAHandMadeReport) {
                          {"result",
                           {{"preferred", "cubic"},
                            {"cubic", {{"eta", 1.1e-4}, {"eta_err", 2e-5}}},
-                           {"quintic", {{"sigma", 9e-4}, {"sigma_err", 1e-4}}}}}}})}};
+                           {"quintic", {{"sigma", 9e-4}, {"sigma_err", 1e-4}}}}}},
+                    json{{"label", "n [ebc] (free scale a = s A_c)"},
+                         {"free_scale", true},
+                         {"result", {{"quintic", {{"sigma", 6.1e-4}, {"sigma_err", 2e-5}, {"scale", 20.0}}}}}}})}};
   const json rows = fidelity_table(d, "narrow");
   // omega_c narrow EBC: |33.5 - 33.4| = 0.1 <= 2 sqrt(0.05^2 + 0.1^2) = 0.224
   EXPECT_EQ(find(rows, "omega_c", "n [ebc]")["agrees"], "yes");
@@ -87,6 +90,12 @@ TEST(Fidelity, TableFromAHandMadeReport) {
   EXPECT_EQ(find(rows, "xi", "n [ebc]")["agrees"], "yes");
   // sigma: |9e-4 - 6e-4| = 3e-4 > 2 sqrt(1e-4^2 + 1e-5^2) = 2.01e-4
   EXPECT_EQ(find(rows, "sigma", "n [ebc]")["agrees"], "no");
+  // the free-scale fit's sigma, against the same paper value: |6.1e-4 - 6e-4| = 1e-5 <=
+  // 2 sqrt(2e-5^2 + 1e-5^2) = 4.5e-5; the paper-convention row is unchanged
+  const json& fs = find(rows, "sigma (free scale)", "n [ebc]");
+  EXPECT_EQ(fs["agrees"], "yes");
+  EXPECT_DOUBLE_EQ(fs["paper"].get<double>(), 6e-4);
+  EXPECT_NE(fs["note"].get<std::string>().find("s = 20"), std::string::npos) << fs.dump();
   // eta: no paper error, |1.1e-4 - 1e-4| = 1e-5 <= 2 x 2e-5
   EXPECT_EQ(find(rows, "eta", "n [ebc]")["agrees"], "yes");
   EXPECT_EQ(find(rows, "preferred model", "n [ebc]")["agrees"], "no");
