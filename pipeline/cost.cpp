@@ -1,11 +1,11 @@
 #include "pipeline/cost.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 
 #include "common/error.hpp"
 #include "common/h5.hpp"
+#include "common/json_file.hpp"
 #include "granular/scene_limits.hpp"
 
 namespace lf::pipeline {
@@ -25,11 +25,7 @@ double median(std::vector<double> v) {
 // A finished point's row, or null (none, or unreadable: then it is simply not finished).
 json finished_row(const SweepStage& s, const granular::sweep::Point& p) {
   const fs::path r = s.plan.out_dir / p.name / "result.json";
-  std::error_code ec;
-  if (!fs::exists(r, ec)) return nullptr;
-  std::ifstream in(r);
-  json j = json::parse(in, nullptr, false);
-  return j.is_discarded() ? json(nullptr) : j;
+  return try_read_json_file(r).value_or(json(nullptr));
 }
 
 double num(const json& j, const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0; }

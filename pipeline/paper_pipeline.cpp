@@ -14,6 +14,7 @@
 #include "common/block_average.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "common/json_file.hpp"
 #include "common/text_file.hpp"
 #include "continuum/langevin/run.hpp"
 #include "continuum/langevin/scene_schema.hpp"
@@ -93,12 +94,6 @@ std::string list_literal(const std::vector<std::string>& v) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + toml_string(v[i]);
   return s + "]";
-}
-
-json read_json_file(const fs::path& p) {
-  std::ifstream in(p);
-  json j = json::parse(in, nullptr, false);
-  return j.is_discarded() ? json::object() : j;
 }
 
 // One continuum run, done by one rank: skipped when its output exists (each is written as
@@ -196,7 +191,7 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
                                    finished > 0 ? ", or --partial to report on the finished ones" : ""));
   }
   fs::create_directories(out);
-  json cost = read_json_file(out / "cost.json");
+  json cost = try_read_json_file(out / "cost.json").value_or(json::object());
   if (opt.rank == 0) {
     if (!cost.contains("first_estimate")) cost["first_estimate"] = estimate;
     cost["estimate"] = estimate;

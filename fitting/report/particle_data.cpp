@@ -11,6 +11,7 @@
 #include <gsl/gsl_fit.h>
 
 #include "common/error.hpp"
+#include "common/json_file.hpp"
 #include "fitting/convergence.hpp"
 #include "fitting/data_table.hpp"
 #include "granular/analysis/analysis_file.hpp"
@@ -156,13 +157,6 @@ void gather_lambda_sigma(const Scene& sc, json& out) {
   }
 }
 
-json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  json j = json::parse(in, nullptr, false);
-  if (j.is_discarded()) throw InputError(fmt::format("'{}' is not JSON", p.string()));
-  return j;
-}
-
 // The particles' speed against accuracy: each sweep whose point directories sit beside its
 // summary (as `granular sweep` and `paper` write them), one ladder per branch (convergence.hpp).
 void gather_convergence(const Scene& sc, json& out) {
@@ -176,7 +170,7 @@ void gather_convergence(const Scene& sc, json& out) {
       const fs::path r = ent.path() / "result.json", a = ent.path() / "RUN.analysis.h5";
       if (!fs::exists(r, ec) || !fs::exists(a, ec)) continue;
       try {
-        const json row = read_json(r);
+        const json row = read_json_file(r);
         const auto f = granular::analysis::read_analysis_file(a);
         if (f.t_A.empty()) continue;
         PointSeries p;
@@ -236,7 +230,7 @@ void gather_continuation(const Scene& sc, json& out) {
     std::error_code ec;
     if (!fs::exists(c, ec)) continue;
     try {
-      json j = read_json(c);
+      json j = read_json_file(c);
       j["sweep"] = fs::path(file).parent_path().filename().string();
       out["continuation"].push_back(j);
     } catch (const std::exception& e) {
@@ -249,7 +243,7 @@ void gather_pipeline_cost(const Scene& sc, json& out) {
   const std::string f = sc.str("inputs.cost");
   if (f.empty()) return;
   try {
-    out["pipeline_cost"] = read_json(f);
+    out["pipeline_cost"] = read_json_file(f);
   } catch (const std::exception& e) {
     out["missing"]["cost"].push_back(fmt::format("{}: {}", f, e.what()));
   }

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -15,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/h5.hpp"
 #include "common/interrupt.hpp"
+#include "common/json_file.hpp"
 #include "common/text_file.hpp"
 #include "granular/analysis/run_analysis.hpp"
 #include "granular/runner.hpp"
@@ -47,13 +47,6 @@ std::uint64_t total_events(const fs::path& run) {
   return n;
 }
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return nlohmann::json::parse(ss.str());
-}
-
 void write_json_atomic(const fs::path& p, const nlohmann::json& j) { write_text_atomic(p, j.dump(2) + "\n"); }
 
 }  // namespace
@@ -68,7 +61,7 @@ nlohmann::json run_point(const Plan& plan, const Point& pt, bool* interrupted, b
   Scene scene = plan.scene_of(pt);
   const double t_end = scene.real("run.duration");
   if (fs::exists(result)) {
-    auto row = read_json(result);
+    auto row = read_json_file(result);
     if (row.contains("t_end") && row["t_end"].is_number() && row["t_end"].get<double>() >= t_end - 1e-9) {
       if (skipped) *skipped = true;
       return row;
@@ -219,7 +212,7 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
     std::size_t missing = 0;
     for (const auto& p : plan.points) {
       const fs::path r = plan.out_dir / p.name / "result.json";
-      if (fs::exists(r)) rows.push_back(read_json(r));
+      if (fs::exists(r)) rows.push_back(read_json_file(r));
       else ++missing;
     }
     out.summary = write_summary(rows, plan.amplitude, plan.out_dir);
