@@ -56,7 +56,8 @@ nlohmann::json transition_json(const Transition& t) {
 }
 }  // namespace
 
-nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, const std::filesystem::path& out) {
+nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, const std::filesystem::path& out,
+                             const std::string& states_by) {
   // A row's branch: its boundary, and its axis values (sweep_plan.hpp); rows written before
   // sweeps had axes have none, and their branch is their boundary.
   std::vector<std::string> axis_keys;
@@ -86,7 +87,7 @@ nlohmann::json write_summary(std::vector<nlohmann::json> rows, double A_plan, co
   std::map<std::string, const char*> state_column;
   for (const auto& r : rows) {
     const std::string b = r.value("branch", "");
-    const char* col = state_order_parameter(r.value("boundary", ""));
+    const char* col = state_order_parameter(r.value("boundary", ""), states_by);
     state_column.try_emplace(b, col);
     auto& [rw, rc] = runs[b];
     rw.push_back(num(r, "omega"));

@@ -30,6 +30,8 @@ namespace lf::granular::sweep {
 // rows: result.json objects of run_point (the analysis's scalars plus omega, boundary,
 // branch, axes, seed, ...). Fills "eps" in each row and returns {"transitions": {...},
 // "rows": [...]}. `amplitude`: A of rows that carry no "amplitude".
-nlohmann::json write_summary(std::vector<nlohmann::json> rows, double amplitude, const std::filesystem::path& out_dir);
+// states_by: analysis.states_by of the sweep (state_order_parameter, transition.hpp).
+nlohmann::json write_summary(std::vector<nlohmann::json> rows, double amplitude, const std::filesystem::path& out_dir,
+                             const std::string& states_by = "boundary");
 
 }  // namespace lf::granular::sweep

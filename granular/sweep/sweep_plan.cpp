@@ -62,6 +62,9 @@ SceneSchema build() {
   s.real("analysis.c_window_periods", 5.0, 0.0, 1e6, "periods",
          "C(t) is taken on short-time fields of this many drive periods (the stored windows merged; the paper's "
          "Fig. fig:FluctuatingConvection: 5)");
+  s.choice("analysis.states_by", "boundary", {"boundary", "C_star", "S_m"},
+           "the order parameter that tells a run with rolls from one without (transition.hpp): boundary: C* with "
+           "walls, S_m with periodic x (where narrow rolls drift); C_star or S_m for every branch");
   s.choice("analysis.velocity_field", "column_mean", {"column_mean", "flux", "height"},
            "which v_z(x, t) A_c reads: column means, column flux n v_z / (N/N_x), or the short-time field at "
            "the height of C (docs/observables.md)");
@@ -127,6 +130,7 @@ Plan load_plan(const std::filesystem::path& file, const std::vector<std::string>
   p.analysis.noise_sigmas = s.real("analysis.noise_sigmas");
   p.analysis.k_max = s.real("analysis.k_max");
   p.analysis.k_min = s.real("analysis.k_min");
+  p.states_by = s.str("analysis.states_by");
   if (p.analysis.k_max > 0 && !(p.analysis.k_min < p.analysis.k_max))
     throw InputError(fmt::format("{}: analysis.k_min = {} must be below analysis.k_max = {}", file.string(),
                                  p.analysis.k_min, p.analysis.k_max));

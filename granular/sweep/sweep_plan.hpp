@@ -92,6 +92,7 @@ struct Plan {
   std::filesystem::path out_dir;
   int workers = 0;
   analysis::AnalysisOptions analysis;
+  std::string states_by = "boundary";  // analysis.states_by (state_order_parameter)
   double amplitude = 0.1;  // drive.amplitude of the base scene (for omega_c; an axis gives each branch its own)
 
   // The resolved scene of a point (base + sets + boundary, omega, seed, duration).

@@ -215,7 +215,7 @@ SweepOutcome run_sweep(const Plan& plan, const SweepOptions& opt) {
       if (fs::exists(r)) rows.push_back(read_json_file(r));
       else ++missing;
     }
-    out.summary = write_summary(rows, plan.amplitude, plan.out_dir);
+    out.summary = write_summary(rows, plan.amplitude, plan.out_dir, plan.states_by);
     // what continuation saves: each continued point discards continued_transient instead of
     // the scene's observe.transient
     if (plan.continuation != "none") {

@@ -117,6 +117,10 @@ StateBand state_band(std::span<const double> omega, std::span<const double> C) {
   return b;
 }
 
-const char* state_order_parameter(std::string_view boundary) { return boundary == "pbc" ? "S_m" : "C_star"; }
+const char* state_order_parameter(std::string_view boundary, std::string_view states_by) {
+  if (states_by == "C_star") return "C_star";
+  if (states_by == "S_m") return "S_m";
+  return boundary == "pbc" ? "S_m" : "C_star";
+}
 
 }  // namespace lf::granular::sweep

@@ -69,8 +69,11 @@ struct StateBand {
 };
 StateBand state_band(std::span<const double> omega, std::span<const double> C);
 
-// The summary column whose per-run values state_band splits: "S_m" for a periodic x
-// boundary ("pbc"), "C_star" for walls.
-const char* state_order_parameter(std::string_view boundary);
+// The summary column whose per-run values state_band splits: with states_by = "boundary",
+// "S_m" for a periodic x boundary ("pbc"), "C_star" for walls; states_by = "C_star" or "S_m"
+// names it for every branch (the sweep's analysis.states_by). The wide plan sets C_star: there
+// the rolls do not drift within 2000 units with periodic x either (wide PBC: C* 0.016 at
+// omega = 32.5, 0.239 at 33), while S_m is 1.67 at 33 and 0.77 at 33.5, between the states.
+const char* state_order_parameter(std::string_view boundary, std::string_view states_by = "boundary");
 
 }  // namespace lf::granular::sweep

@@ -226,6 +226,8 @@ TEST(Summary, WallsTellTheStatesByCStar) {
   EXPECT_STREQ(state_order_parameter("ebc"), "C_star");
   EXPECT_STREQ(state_order_parameter("dbc"), "C_star");
   EXPECT_STREQ(state_order_parameter("pbc"), "S_m");
+  EXPECT_STREQ(state_order_parameter("pbc", "C_star"), "C_star");  // the sweep's analysis.states_by
+  EXPECT_STREQ(state_order_parameter("ebc", "S_m"), "S_m");
   const double A = 0.2;
   const std::vector<double> w{31.5, 32.5, 33, 33.5, 34, 34.5, 35, 36.5};
   const std::vector<double> c{0.1656588817, 0.1716801194, 1.697623358, 1.734740024,
@@ -250,5 +252,12 @@ TEST(Summary, WallsTellTheStatesByCStar) {
   EXPECT_DOUBLE_EQ(t["omega_c_eps"].get<double>(), tr.omega_c_lines);
   EXPECT_GT(tr.omega_c_lines, 32.5);
   EXPECT_LT(tr.omega_c_lines, 33.0);
+  // the same rows as periodic: by the boundary rule S_m would give the false band; with the
+  // sweep's states_by = C_star they read as the walled ones
+  for (auto& r : rows) r["boundary"] = "pbc";
+  EXPECT_EQ(lf::granular::sweep::write_summary(rows, A, dir)["transitions"]["pbc"]["eps_from"], "roll odds (S_m)");
+  const auto by_c = lf::granular::sweep::write_summary(rows, A, dir, "C_star");
+  EXPECT_EQ(by_c["transitions"]["pbc"]["eps_from"], "field step");
+  EXPECT_EQ(by_c["transitions"]["pbc"]["states_by"], "C_star");
   std::filesystem::remove_all(dir);
 }
