@@ -15,6 +15,7 @@
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "common/json_file.hpp"
+#include "common/provenance.hpp"
 #include "common/text_file.hpp"
 #include "continuum/langevin/run.hpp"
 #include "continuum/langevin/scene_schema.hpp"
@@ -97,12 +98,40 @@ std::string list_literal(const std::vector<std::string>& v) {
 }
 
 // One continuum run, done by one rank: skipped when its output exists (each is written as
-// OUT.partial and renamed when complete).
+// OUT.partial and renamed when complete) and holds the scene this job would run: a changed
+// scene (the SH file edited, a P_s point's samples re-analysed and so another MLE) runs again
+// over it instead of being reported from the old parameters.
 struct ContinuumJob {
   std::string kind, label;
   fs::path out;
   std::function<void()> run;
+  std::string scene_toml;  // the resolved scene (Scene::to_toml) the output must hold
 };
+
+// A resolved scene without its `threads = ...` lines: the thread count does not change a
+// run's result (every run gives the same output whatever the thread count), so a restart
+// with other workers does not make an output stale.
+std::string without_threads(const std::string& toml) {
+  std::string out, line;
+  for (std::size_t i = 0; i < toml.size();) {
+    const std::size_t e = std::min(toml.find('\n', i), toml.size());
+    line = toml.substr(i, e - i);
+    if (line.rfind("threads = ", 0) != 0) out += line + "\n";
+    i = e + 1;
+  }
+  return out;
+}
+
+// "done", "stale" (exists with another scene, or unreadable) or "absent"
+std::string continuum_state(const ContinuumJob& j) {
+  std::error_code ec;
+  if (!fs::exists(j.out, ec)) return "absent";
+  try {
+    return without_threads(read_scene_text(j.out.string())) == without_threads(j.scene_toml) ? "done" : "stale";
+  } catch (const std::exception&) {
+    return "stale";
+  }
+}
 
 // The Langevin ensemble at a P_s point's maximum-likelihood parameters, or why there is none.
 // The MLE (eps', D') belongs to the raw A_c; the ensemble runs it in units of the fit's own
@@ -270,7 +299,9 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
   const int threads = workers;
   std::vector<ContinuumJob> jobs;
   for (const auto& s : plan.sh)
-    jobs.push_back({"sh", s.name, s.out, [&s] { sh::run_scene(s.scene, s.out, static_cast<std::uint64_t>(s.scene.integer("run.seed")), true); }});
+    jobs.push_back({"sh", s.name, s.out,
+                    [&s] { sh::run_scene(s.scene, s.out, static_cast<std::uint64_t>(s.scene.integer("run.seed")), true); },
+                    s.scene.to_toml()});
   json no_ensemble = json::array();
   std::vector<fs::path> amplitude_files;
   for (const auto* f : ps_points) {
@@ -282,18 +313,21 @@ PipelineOutcome run_paper(const PaperPlan& plan, const PipelineOptions& opt) {
     }
     const fs::path o = plan.continuum_dir() / fmt::format("amplitude_{}_{}.h5", f->sweep, f->name);
     amplitude_files.push_back(o);
-    jobs.push_back({"langevin", f->name, o, [o, sets = *sets] {
-                      langevin::run_scene(Scene::defaults(langevin::scene_schema(), sets), o, true);
-                    }});
+    const Scene ls = Scene::defaults(langevin::scene_schema(), *sets);
+    jobs.push_back({"langevin", f->name, o, [o, ls] { langevin::run_scene(ls, o, true); }, ls.to_toml()});
   }
   fs::create_directories(plan.continuum_dir());
   json continuum = json::array();
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    std::error_code ec;
-    const bool done = fs::exists(jobs[j].out, ec);
+    const std::string state = continuum_state(jobs[j]);
+    const bool done = state == "done";
     continuum.push_back({{"kind", jobs[j].kind}, {"label", jobs[j].label}, {"out", jobs[j].out.string()},
-                         {"rank", static_cast<int>(j % static_cast<std::size_t>(opt.ranks))}, {"existed", done}});
+                         {"rank", static_cast<int>(j % static_cast<std::size_t>(opt.ranks))}, {"existed", done},
+                         {"stale", state == "stale"}});
     if (done || static_cast<int>(j % static_cast<std::size_t>(opt.ranks)) != opt.rank) continue;
+    if (state == "stale")
+      spdlog::info("paper: {} holds another scene than this plan's {} {}: run again", jobs[j].out.string(),
+                   jobs[j].kind, jobs[j].label);
     if (interrupted()) throw RunError("paper: interrupted before the continuum runs; the same command resumes");
     // the continuum runs take minutes: they run without --run too (only sweeps need it)
     spdlog::info("paper: continuum {} {} -> {}", jobs[j].kind, jobs[j].label, jobs[j].out.string());

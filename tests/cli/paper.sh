@@ -51,6 +51,9 @@ cp "$d/one/report/report_data.json" "$d/first.json"
 "$bin" paper "$plan" --out "$d/one" 2>"$d/again.log" || fail "paper, started again without --run"
 grep -q "starts" "$d/again.log" && fail "a finished point was run again: $(cat "$d/again.log")"
 grep -q "continuum" "$d/again.log" && fail "a finished continuum run was run again"
+# another thread count gives the same results: nothing runs again
+"$bin" paper "$plan" --out "$d/one" --workers 1 2>"$d/threads.log" || fail "paper, started again with --workers 1"
+grep -q "continuum" "$d/threads.log" && fail "another thread count made a continuum run stale: $(cat "$d/threads.log")"
 
 cmp_data() {
   /usr/bin/python3 - "$1" "$2" "$3" "$4" <<'PY'
@@ -75,12 +78,16 @@ if na != nb:
 PY
 }
 cmp_data "$d/first.json" "$d/one/report/report_data.json" "$d/one" "$d/one" || fail "started again: other report data"
+# a changed continuum parameter (the Langevin seed) makes the ensembles stale: they run again
+"$bin" paper "$plan" --out "$d/one" --set langevin.seed=2 2>"$d/stale.log" || fail "paper with another Langevin seed"
+grep -q "holds another scene" "$d/stale.log" || fail "a changed Langevin scene was reported from the old output: $(cat "$d/stale.log")"
+grep -q "starts" "$d/stale.log" && fail "a changed Langevin seed reran a sweep point"
 
 # killed during its sweep, then started again
 "$bin" paper "$plan" --run --out "$d/killed" --set quick.duration=200.0 >/dev/null 2>"$d/k1.log" &
 pid=$!
 for _ in $(seq 1 100); do
-  ls "$d"/killed/sweeps/tiny/*/RUN.h5 >/dev/null 2>&1 && break
+  ls "$d"/killed/sweeps/tiny/*/RUN.h5* >/dev/null 2>&1 && break
   sleep 0.1
 done
 sleep 0.5
