@@ -47,6 +47,16 @@ const json* fit_of(const json& d, const std::string& label, bool free_scale = fa
   }
   return nullptr;
 }
+// "; chi2/dof = X" and, where it is far above 1, what that means for the error beside it
+std::string fit_quality(const json& m) {
+  const double c = num(m, "chi2_dof");
+  if (!std::isfinite(c)) return "";
+  return c > 4 ? fmt::format("; chi2/dof = {:.3g}: the model misses the points by far more than their errors, so "
+                             "its error is too small by about sqrt(chi2/dof) = {:.2g}",
+                             c, std::sqrt(c))
+               : fmt::format("; chi2/dof = {:.3g}", c);
+}
+
 const json* tau_of(const json& d, const std::string& label) {
   if (!d.contains("tau_fits")) return nullptr;
   for (const auto& t : d["tau_fits"])
@@ -131,7 +141,9 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
     if (const json* t = tau_of(d, label)) add("xi", num(*t, "xi"), num(*t, "xi_err"), "");
     if (const json* f = fit_of(d, label); f && f->contains("result")) {
       const json& r = (*f)["result"];
-      if (r.contains("quintic")) add("sigma", num(r["quintic"], "sigma"), num(r["quintic"], "sigma_err"), "quintic fit");
+      if (r.contains("quintic"))
+        add("sigma", num(r["quintic"], "sigma"), num(r["quintic"], "sigma_err"),
+            fmt::format("quintic fit{}", fit_quality(r["quintic"])));
       if (r.contains("cubic")) add("eta", num(r["cubic"], "eta"), num(r["cubic"], "eta_err"), "cubic fit");
       if (r.contains("preferred")) {
         const std::string pref = r["preferred"].get<std::string>();
@@ -154,8 +166,8 @@ json fidelity_table(const json& d, const std::string& box_fallback) {
         const json& q = r["quintic"];
         add("sigma (free scale)", num(q, "sigma"), num(q, "sigma_err"),
             fmt::format("quintic fit of a = s A_c, s = {:.3g} fitted: the paper does not state the scale between "
-                        "its a and A_c",
-                        num(q, "scale")),
+                        "its a and A_c{}",
+                        num(q, "scale"), fit_quality(q)),
             "sigma");
       }
     }

@@ -163,24 +163,20 @@ void describe_for_fidelity(const std::string& file, const Group& g, json& s) {
   // lambda_c at threshold: "Transient modulations of the bed are captured in S(k) by the
   // appearance and steady increase of a narrow peak at k ~ 0.02 ... We define the critical
   // mode k_c by the position of this maximum ... Thus, the associated wavelength at the
-  // transition point, lambda_c^* ~ 50" (Sec. sec:StaticStructure). The peak grows as the
-  // threshold is approached from below, and above it "S_m again looses significance"
-  // (Sec. sec:StaticStructure, the wide box; narrow EBC "immediately decays"). So: 1/k_c at
-  // the point nearest threshold with eps <= 0, whose maximum is a peak (k_c_edge = 0: not the
-  // lowest k searched); the nearest point of any eps when none below qualifies.
+  // transition point, lambda_c^* ~ 50" (Sec. sec:StaticStructure). So: 1/k_c at the point
+  // nearest threshold whose maximum is a peak (k_c_edge = 0: not the lowest k searched, where
+  // S(k) still rises towards longer waves, as above threshold in the wide box). Either side:
+  // below threshold the narrow walled box's peak sits at lambda ~ 22 (the paper's "exciting
+  // a lower mode, in our case for lambda ~ 25" with solid walls), at and above it the rolls'.
   if (t.has("k_c") && t.has("eps")) {
     const auto& k = t.col("k_c");
     const auto& e = t.col("eps");
     const auto ke = t.col_or_nan("k_c_err");
     const auto edge = t.col_or_nan("k_c_edge");
     std::size_t best = t.rows();
-    for (const bool below_only : {true, false}) {
-      for (std::size_t i = 0; i < t.rows(); ++i) {
-        if (!(std::isfinite(k[i]) && k[i] > 0 && std::isfinite(e[i])) || edge[i] == 1.0) continue;
-        if (below_only && e[i] > 0) continue;
-        if (best == t.rows() || std::abs(e[i]) < std::abs(e[best])) best = i;
-      }
-      if (best < t.rows()) break;
+    for (std::size_t i = 0; i < t.rows(); ++i) {
+      if (!(std::isfinite(k[i]) && k[i] > 0 && std::isfinite(e[i])) || edge[i] == 1.0) continue;
+      if (best == t.rows() || std::abs(e[i]) < std::abs(e[best])) best = i;
     }
     if (best < t.rows()) {
       s["lambda_c"] = 1 / k[best];

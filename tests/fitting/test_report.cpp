@@ -145,10 +145,9 @@ TEST(Report, MissingMatplotlibIsARunError) {
   fs::remove_all(in.dir);
 }
 
-// lambda_c at threshold is the peak "at the transition point" approached from below (the
-// peak's "appearance and steady increase", Sec. sec:StaticStructure): the nearest eps <= 0
-// point whose S(k) maximum is a peak, not the lowest k searched (k_c_edge = 1). lambda_c(Sigma)
-// leaves such points out and lists them. A wide sweep with omega_c = 32.5 and A = 0.2:
+// lambda_c at threshold is 1/k_c of "this maximum" at the point nearest "the transition point"
+// (Sec. sec:StaticStructure) whose S(k) maximum is a peak, not the lowest k searched
+// (k_c_edge = 1). lambda_c(Sigma) leaves such points out and lists them. A wide sweep with omega_c = 32.5 and A = 0.2:
 // lambda = 20 + 0.5 Sigma exactly at 33, 35, 36; 32 and 34 are edge maxima.
 TEST(Report, LambdaAtThresholdAndAgainstSigmaSkipMaximaWithoutAPeak) {
   const fs::path dir = fs::temp_directory_path() / ("lf_report_lambda_" + std::to_string(::getpid()));
@@ -167,9 +166,9 @@ TEST(Report, LambdaAtThresholdAndAgainstSigmaSkipMaximaWithoutAPeak) {
   const Scene sc = Scene::defaults(report_schema(), {"inputs.sweeps=[\"" + sweep.string() + "\"]", "fit.bootstrap=0"});
   const auto d = gather_report_data(sc);
   ASSERT_EQ(d["sweeps"].size(), 1u);
-  // 32 is nearer threshold but its maximum is an edge; 33 is as near but above: 31 it is
-  EXPECT_NEAR(d["sweeps"][0]["lambda_c"].get<double>(), 45.0, 1e-9);
-  EXPECT_LT(d["sweeps"][0]["lambda_eps"].get<double>(), 0.0);
+  // 32 and 33 are equally near threshold; 32's maximum is an edge (lambda would read 100): 33
+  EXPECT_NEAR(d["sweeps"][0]["lambda_c"].get<double>(), lam(33), 1e-9);
+  EXPECT_GT(d["sweeps"][0]["lambda_eps"].get<double>(), 0.0);
   ASSERT_EQ(d["lambda_sigma"].size(), 1u);
   const auto& e = d["lambda_sigma"][0];
   EXPECT_EQ(e["Sigma"].size(), 3u);
