@@ -136,7 +136,7 @@ std::string render_html(const json& d, const std::map<std::string, std::string>&
     for (const auto& f : d["amplitude_fits"]) {
       const std::string label = html_escape(f["label"].get<std::string>());
       if (f.contains("error")) {
-        rows.push_back({label, "fit failed", html_escape(f["error"].get<std::string>()), "", "", "", "", "", ""});
+        rows.push_back({label, "not fitted", html_escape(f["error"].get<std::string>()), "", "", "", "", "", ""});
         continue;
       }
       const auto& r = f["result"];
