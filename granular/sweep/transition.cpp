@@ -42,6 +42,7 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
   // that a single off-branch point, e.g. another roll state, bends out of order).
   double best = std::numeric_limits<double>::infinity();
   double w1 = kNaN, w2 = kNaN;
+  std::size_t best_i = 0, best_j = 0;
   for (std::size_t i = 2; i + 4 <= n; ++i)      // group 1: [0, i)
     for (std::size_t j = i + 2; j + 2 <= n; ++j) {  // group 2: [i, j), group 3: [j, n)
       const Line a = fit(omega.subspan(0, i), C.subspan(0, i));
@@ -54,7 +55,16 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
       best = s;
       w1 = x1;
       w2 = x2;
+      best_i = i;
+      best_j = j;
     }
+  // two states on either side of a two-point middle group: a step all the same
+  auto separates = [&](std::size_t k) {  // points [0, k] vs [k + 1, n)
+    const double below = *std::max_element(C.begin(), C.begin() + k + 1);
+    const double above = *std::min_element(C.begin() + k + 1, C.begin() + n);
+    return below > 0 && above >= 2 * below;
+  };
+  if (std::isfinite(best) && best_j - best_i == 2 && separates(best_i)) t.step = true;
   if (!std::isfinite(best)) {
     // the step fall-back (transition.hpp): outer lines through [0, k] and [k + 1, n), the
     // transient through points k and k + 1; the steepest step that describes a transition
@@ -62,9 +72,7 @@ Transition estimate_transition(std::span<const double> omega, std::span<const do
     for (std::size_t k = 1; k + 2 < n; ++k) {
       // two states, as in state_band: every point below the step a factor 2 under every
       // point above it (without this any two adjacent points of a noisy line would do)
-      const double below = *std::max_element(C.begin(), C.begin() + k + 1);
-      const double above = *std::min_element(C.begin() + k + 1, C.begin() + n);
-      if (!(below > 0 && above >= 2 * below)) continue;
+      if (!separates(k)) continue;
       const Line a = fit(omega.subspan(0, k + 1), C.subspan(0, k + 1));
       const Line b = fit(omega.subspan(k, 2), C.subspan(k, 2));
       const Line c = fit(omega.subspan(k + 1, n - k - 1), C.subspan(k + 1, n - k - 1));

@@ -18,7 +18,9 @@
 //    factor of state_band below; the wide EBC step is tenfold). Of the steps that describe
 //    a transition (as above) the steepest wins. omega_1 and omega_2 then lie
 //    at (or near) the step's two points: delta_omega is an upper bound set by the sweep's
-//    resolution, not a measured width, and `step` says so.
+//    resolution, not a measured width, and `step` says so. The same holds when the three
+//    disjoint groups win with a middle group of two points that separate the two states
+//    (wide PBC: 32.85 still Leidenfrost, 33 with rolls): `step` is set there too.
 #include <span>
 #include <string_view>
 

@@ -89,6 +89,28 @@ TEST(Transition, ANoisyConvectiveBranchDoesNotHideTheJump) {
   const double b2 = (1.6 - 0.3375) / 0.25, a2 = 1.6 - b2 * 34.0;
   EXPECT_NEAR(t.omega_2, (a3 - a2) / (b2 - b3), 1e-9);
   EXPECT_GT(t.delta_omega, 0.0);
+  // its middle group is the jump's two points, one in each state (0.3375 below, >= 1.6
+  // above): the width is the grid's, a bound
+  EXPECT_TRUE(t.step);
+}
+
+// The wide sweeps with two points inside the step of 32.5 ... 33 (docs/paper/wide.md): EBC's
+// 32.65 lies halfway up (C 0.90 between 0.17 and 1.7), a transient point, so its delta omega
+// is measured; PBC's 32.65 and 32.85 are still Leidenfrost, so its middle group is the
+// step 32.85 -> 33 and its delta omega a bound.
+TEST(Transition, PointsInsideTheTransientMeasureItsWidth) {
+  const std::vector<double> w{31.5, 32.5, 32.65, 32.85, 33, 33.5, 34, 34.5, 35, 36.5};
+  const std::vector<double> ebc{0.1657, 0.1717, 0.9023, 1.8245, 1.6976, 1.7347, 2.0234, 2.0464, 2.2266, 2.6724};
+  const std::vector<double> pbc{0.1073, 0.1011, 0.1045, 0.0920, 1.5777, 1.3262, 1.4949, 1.7476, 1.337, 2.358};
+  const auto e = estimate_transition(w, ebc, 0.2);
+  EXPECT_FALSE(e.step);
+  EXPECT_GT(e.omega_1, 32.5 - 0.5);  // the initial line meets the transient near its foot
+  EXPECT_LT(e.omega_2, 33.0);
+  EXPECT_GT(e.delta_omega, 0.15);
+  const auto p = estimate_transition(w, pbc, 0.2);
+  EXPECT_TRUE(p.step);
+  EXPECT_GE(p.omega_1, 32.85 - 1e-9);
+  EXPECT_LE(p.omega_2, 33.0 + 1e-9);
 }
 
 // The wide EBC sweep (docs/paper/wide.md, l_x = 400, A = 0.2, 2000 units a point): <C>_t of
