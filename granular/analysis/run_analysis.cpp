@@ -294,8 +294,9 @@ void columns(const H5Reader& in, const AnalysisOptions& opt, nlohmann::json& j, 
   const auto ek = over_blocks(kc), es = over_blocks(sm);
   j["k_c"] = r.sk.k_c;
   j["k_c_err"] = ek.error;
-  // a maximum on the search's lowest k is no peak: S(k) still rises towards longer waves
-  // (the wide box's left-right mass imbalance, docs/paper/wide.md)
+  // k_c is "the position of this maximum", the maximum of "a narrow peak at k ~ 0.02"
+  // (Sec. sec:StaticStructure). A maximum on the search's lowest k is no peak: S(k) still
+  // rises towards longer waves (the wide box's left-right mass imbalance, docs/paper/wide.md)
   j["k_c_edge"] = !r.sk.k_c_interior && r.sk.i_c == 0 ? 1 : 0;
   j["lambda_c"] = 1.0 / r.sk.k_c;
   j["S_m"] = r.sk.S_m;
